@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(sloshSPH VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every application lands in one folder (OpenFOAM's $FOAM_APPBIN); etc/bashrc puts it on PATH.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SLOSHSPH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SLOSHSPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(OpenMP REQUIRED)
+
+# Build identification printed in every application's header.
+execute_process(COMMAND git describe --always --dirty
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE SLOSHSPH_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SLOSHSPH_GIT)
+  set(SLOSHSPH_GIT "unknown")
+endif()
+
+add_subdirectory(libsrc)
+add_subdirectory(applications)
+
+if(SLOSHSPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

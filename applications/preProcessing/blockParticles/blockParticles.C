@@ -1,0 +1,75 @@
+// blockParticles: fills the fluid regions of system/blockParticlesDict with particles on a regular
+// lattice and writes the 0/ time folder (and constant/tank, the box and walls the solver reads).
+#include "application.H"
+#include "blockParticles.H"
+#include "caseProperties.H"
+#include "timeFolders.H"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+int main(int argc, char** argv)
+{
+    return runMain([&] {
+        Application app("blockParticles",
+                        "Generate particles on a lattice from system/blockParticlesDict; writes 0/<set>/ and constant/tank.");
+        app.options().add_options()("dict", boost::program_options::value<std::string>(),
+                                    "dictionary to read instead of system/blockParticlesDict");
+        if (!app.parse(argc, argv)) return 0;
+        const fs::path caseDir = app.casePath();
+        const fs::path dictFile = app.has("dict") ? fs::path(app.get<std::string>("dict")) : caseDir / "system/blockParticlesDict";
+        if (!fs::exists(dictFile)) throw IOError(dictFile.string(), 0, "", "file not found");
+
+        const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::read(dictFile));
+        const TransportProperties transport = readTransportProperties(caseDir);
+        const vector g = spec.hydrostatic ? readGravity(caseDir) : vector::Zero();
+        const BlockParticlesResult result = generateParticles(spec, transport, g);
+        const ParticleSet& fluid = result.fluid;
+        if (fluid.size() == 0) throw IOError(dictFile.string(), 0, "regions", "the fluid regions hold no lattice point");
+
+        // Output format as the solver will write: controlDict's writeFormat/writePrecision when present.
+        FieldWriteOptions options;
+        const fs::path controlDict = caseDir / "system/controlDict";
+        if (fs::exists(controlDict))
+        {
+            const Dictionary cd = Dictionary::read(controlDict);
+            options.format = parseWriteFormat(cd.getWordFromOr("writeFormat", {"ascii", "binary"}, "ascii"));
+            options.precision = static_cast<int>(cd.getLabelOr("writePrecision", 6));
+        }
+        Dictionary uniformTime;
+        uniformTime.set("value", 0.0);
+        uniformTime.set("name", "\"0\"");
+        uniformTime.set("index", 0L);
+        uniformTime.set("deltaT", 0.0);
+        uniformTime.set("deltaT0", 0.0);
+        writeTimeFolder(caseDir, "0", {&fluid}, uniformTime, options);
+        writeTank(caseDir, spec.tank);
+
+        // What was made.
+        vector lo = vector::Constant(HUGE_VAL), hi = vector::Constant(-HUGE_VAL);
+        for (const auto& x : fluid.positions())
+        {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        double mass = 0;
+        for (double m : fluid.scalarField("m")) mass += m;
+        const double pMax = *std::max_element(fluid.scalarField("p").begin(), fluid.scalarField("p").end());
+        std::cout << "Particle set 'fluid': " << fluid.size() << " particles, spacing dx = " << spec.tank.dx << "\n";
+        for (std::size_t r = 0; r < spec.regions.size(); ++r)
+        {
+            std::cout << "    region " << spec.regions[r].name << ": " << result.regionCounts[r] << " particles, volume "
+                      << result.regionCounts[r] * std::pow(spec.tank.dx, spec.tank.dimension) << "\n";
+        }
+        std::cout << "    bounding box of particle centres: (" << lo.transpose() << ") (" << hi.transpose() << ")\n"
+                  << "    total mass: " << std::setprecision(10) << mass << " (per unit "
+                  << (spec.tank.dimension == 2 ? "depth" : "volume") << ")\n"
+                  << "    max initial pressure: " << pMax << "\n"
+                  << "Written " << (caseDir / "0" / fluid.name()).string() << " and constant/tank\n";
+        return app.end();
+    });
+}

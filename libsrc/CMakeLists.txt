@@ -1,0 +1,3 @@
+add_subdirectory(particleFields)
+add_subdirectory(models)
+add_subdirectory(postProcessing)

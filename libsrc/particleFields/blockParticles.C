@@ -1,0 +1,191 @@
+#include "blockParticles.H"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace sph
+{
+
+namespace
+{
+vector toVector(const std::array<double, 3>& a) { return vector(a[0], a[1], a[2]); }
+} // namespace
+
+double meniscusRise(double d, double height, double width)
+{
+    if (width <= 0 || d >= width || d < 0) return 0;
+    const double s = 1 - d / width;
+    return height * s * s;
+}
+
+BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
+{
+    BlockParticlesSpec spec;
+    const long dim = dict.getLabel("dimension");
+    if (dim != 2 && dim != 3) throw IOError(dict.file(), dict.entry("dimension").line, "dimension", "expected 2 or 3");
+    spec.tank = readTankBox(dict.subDict("tank"), static_cast<int>(dim));
+    spec.tank.dx = dict.getScalar("dx");
+    if (!(spec.tank.dx > 0)) throw IOError(dict.file(), dict.entry("dx").line, "dx", "expected a positive particle spacing");
+    for (int a = 0; a < dim; ++a)
+    {
+        const double cells = (spec.tank.max[a] - spec.tank.min[a]) / spec.tank.dx;
+        // The lattice must tile the tank: its walls sit half a spacing outside the outermost particles.
+        if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+        {
+            throw IOError(dict.file(), dict.entry("dx").line, "dx",
+                          "the tank size in direction " + std::to_string(a) + " (" + std::to_string(cells)
+                              + " spacings) must be a whole number of particle spacings");
+        }
+    }
+    spec.hydrostatic = dict.getBoolOr("hydrostatic", true);
+
+    const Dictionary& regions = dict.subDict("regions");
+    for (const std::string& name : regions.keys())
+    {
+        if (!regions.isDict(name)) throw IOError(regions.file(), regions.entry(name).line, name, "expected a region sub-dictionary");
+        const Dictionary& r = regions.subDict(name);
+        FluidRegion region;
+        region.name = name;
+        const std::vector<std::string> shapes = dim == 2 ? std::vector<std::string>{"box", "circle"}
+                                                         : std::vector<std::string>{"box", "sphere"};
+        const std::string type = r.getWordFrom("type", shapes);
+        if (type == "box")
+        {
+            region.shape = FluidRegion::Shape::box;
+            region.min = toVector(r.getVector("min"));
+            region.max = toVector(r.getVector("max"));
+            if (r.found("meniscus"))
+            {
+                const Dictionary& m = r.subDict("meniscus");
+                region.meniscusHeight = m.getScalar("height");
+                region.meniscusWidth = m.getScalar("width");
+                if (region.meniscusHeight < 0 || !(region.meniscusWidth > 0))
+                {
+                    throw IOError(m.file(), m.line(), "meniscus", "expected height >= 0 and width > 0");
+                }
+            }
+        }
+        else
+        {
+            region.shape = type == "circle" ? FluidRegion::Shape::circle : FluidRegion::Shape::sphere;
+            region.centre = toVector(r.getVector("centre"));
+            region.radius = r.getScalar("radius");
+            if (!(region.radius > 0)) throw IOError(r.file(), r.entry("radius").line, "radius", "expected a positive radius");
+        }
+        spec.regions.push_back(region);
+    }
+    if (spec.regions.empty()) throw IOError(regions.file(), regions.line(), "regions", "expected at least one fluid region");
+    dict.checkUnknownKeywords();
+    return spec;
+}
+
+BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const TransportProperties& transport,
+                                       const vector& g)
+{
+    const Tank& tank = spec.tank;
+    const int dim = tank.dimension;
+    const double dx = tank.dx;
+    int up = 1;  // vertical axis: the one gravity acts along
+    if (spec.hydrostatic)
+    {
+        int nonZero = 0;
+        for (int a = 0; a < 3; ++a)
+            if (g[a] != 0) { up = a; ++nonZero; }
+        if (nonZero != 1 || up >= dim)
+        {
+            throw std::invalid_argument("hydrostatic initialisation needs gravity along one axis of the case");
+        }
+    }
+    std::array<long, 3> n{1, 1, 1};
+    for (int a = 0; a < dim; ++a) n[static_cast<std::size_t>(a)] = std::lround((tank.max[a] - tank.min[a]) / dx);
+
+    // Distance from a point to the nearest side wall (walls normal to a horizontal axis).
+    auto sideWallDistance = [&](const vector& x) {
+        double d = HUGE_VAL;
+        for (int a = 0; a < dim; ++a)
+        {
+            if (a == up) continue;
+            if (tank.side(a, false) == BoundaryType::wall) d = std::min(d, x[a] - tank.min[a]);
+            if (tank.side(a, true) == BoundaryType::wall) d = std::min(d, tank.max[a] - x[a]);
+        }
+        return d;
+    };
+    auto inside = [&](const FluidRegion& r, const vector& x) {
+        if (r.shape != FluidRegion::Shape::box) return (x - r.centre).head(dim).squaredNorm() < r.radius * r.radius;
+        for (int a = 0; a < dim; ++a)
+        {
+            double hi = r.max[a];
+            if (a == up) hi += meniscusRise(sideWallDistance(x), r.meniscusHeight, r.meniscusWidth);
+            if (x[a] < r.min[a] || x[a] >= hi) return false;
+        }
+        return true;
+    };
+
+    BlockParticlesResult result;
+    result.regionCounts.assign(spec.regions.size(), 0);
+    auto& x = result.fluid.positions();
+    for (long k = 0; k < n[2]; ++k)
+        for (long j = 0; j < n[1]; ++j)
+            for (long i = 0; i < n[0]; ++i)
+            {
+                vector p = tank.min + dx * vector(i + 0.5, j + 0.5, dim == 3 ? k + 0.5 : 0.0);
+                if (dim == 2) p[2] = 0;
+                for (std::size_t r = 0; r < spec.regions.size(); ++r)
+                {
+                    if (inside(spec.regions[r], p))
+                    {
+                        x.push_back(p);
+                        ++result.regionCounts[r];
+                        break;
+                    }
+                }
+            }
+
+    const std::size_t N = x.size();
+    auto& U = result.fluid.vectorField("U");
+    auto& rho = result.fluid.scalarField("rho");
+    auto& p = result.fluid.scalarField("p");
+    auto& m = result.fluid.scalarField("m");
+    auto& id = result.fluid.labelField("id");
+    U.assign(N, vector::Zero());
+    rho.assign(N, transport.rho0);
+    p.assign(N, 0.0);
+    m.assign(N, 0.0);
+    id.resize(N);
+
+    if (spec.hydrostatic)
+    {
+        // The free surface above each column of the lattice: the highest particle plus half a spacing.
+        const double gmag = std::abs(g[up]);
+        const double sign = g[up] < 0 ? 1.0 : -1.0;  // "up" points against gravity
+        auto columnKey = [&](const vector& q) {
+            std::array<long, 2> key{0, 0};
+            int c = 0;
+            for (int a = 0; a < dim; ++a)
+                if (a != up) key[static_cast<std::size_t>(c++)] = std::lround((q[a] - tank.min[a]) / dx - 0.5);
+            return key;
+        };
+        std::map<std::array<long, 2>, double> top;
+        for (const auto& q : x)
+        {
+            const double hgt = sign * q[up] + 0.5 * dx;
+            auto [it, fresh] = top.emplace(columnKey(q), hgt);
+            if (!fresh) it->second = std::max(it->second, hgt);
+        }
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            p[i] = transport.rho0 * gmag * (top[columnKey(x[i])] - sign * x[i][up]);
+            rho[i] = transport.rho0 + p[i] / (transport.c0 * transport.c0);
+        }
+    }
+    const double cellVolume = std::pow(dx, dim);
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        m[i] = rho[i] * cellVolume;
+        id[i] = static_cast<label>(i);
+    }
+    return result;
+}
+
+} // namespace sph

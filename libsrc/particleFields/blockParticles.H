@@ -1,0 +1,60 @@
+// sloshSPH: particles on a regular lattice filling fluid regions of a box tank (blockParticles).
+//
+// system/blockParticlesDict:
+//   dimension 2;  dx 1 [mm];
+//   tank     { min (0 0 0); max (0.1 0.2 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }
+//   regions  { water { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 2 [mm]; width 3 [mm]; } }
+//              drop  { type circle; centre (0.05 0.15 0); radius 1 [cm]; } }   // sphere in 3D
+//   hydrostatic yes;   // p = rho0 |g| (local surface height - height), rho from the state equation
+//
+// Lattice nodes sit at tank.min + (i + 1/2) dx; a node belongs to the fluid if it lies in a region
+// (boxes half-open, so the particle count times dx^d is the box volume exactly).
+#pragma once
+
+#include "caseProperties.H"
+#include "dictionary.H"
+#include "particleSet.H"
+
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+struct FluidRegion
+{
+    enum class Shape { box, circle, sphere };
+    std::string name;
+    Shape shape = Shape::box;
+    vector min = vector::Zero(), max = vector::Zero();  // box
+    vector centre = vector::Zero();                       // circle, sphere
+    double radius = 0;
+    // Wall meniscus: the box's top surface raised near the side walls by height (1 - d/width)^2
+    // at distance d < width from a wall (a simple static-meniscus shape to seed the instability).
+    double meniscusHeight = 0, meniscusWidth = 0;
+};
+
+struct BlockParticlesSpec
+{
+    Tank tank;
+    std::vector<FluidRegion> regions;
+    bool hydrostatic = true;
+};
+
+BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict);
+
+struct BlockParticlesResult
+{
+    ParticleSet fluid{"fluid"};
+    std::vector<std::size_t> regionCounts;  // particles per region (first region that claims a node)
+};
+
+// Builds positions, U, rho, p, m, id. With hydrostatic, p and rho follow the gravity and the
+// transport properties; otherwise p = 0 and rho = rho0. Mass m = rho dx^d, so V = m/rho = dx^d.
+BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const TransportProperties& transport,
+                                       const vector& g);
+
+// The meniscus rise at distance d from a wall (zero beyond the width).
+double meniscusRise(double d, double height, double width);
+
+} // namespace sph

@@ -1,0 +1,291 @@
+#include "fieldIO.H"
+
+#include "dictionary.H"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace sph
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+constexpr const char* archString = "LSB;label=64;scalar=64";
+
+// Fields are written to a temporary name and renamed, so a crash never leaves a half-written file.
+template<class WriteBody>
+void writeFile(const fs::path& file, const std::string& className, const FieldWriteOptions& o, WriteBody body)
+{
+    const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid());
+    {
+        std::ofstream os(tmp, std::ios::binary);
+        if (!os) throw IOError(file.string(), 0, "", "cannot open for writing");
+        FoamFileHeader header;
+        header.format = o.format == WriteFormat::binary ? "binary" : "ascii";
+        header.className = className;
+        header.location = o.location;
+        header.object = file.filename().string();
+        if (o.format == WriteFormat::binary) header.arch = archString;
+        writeFoamFileHeader(os, header);
+        os << "\n";
+        body(os);
+        os << "\n\n";
+        writeFoamFileFooter(os);
+        if (!os) throw IOError(file.string(), 0, "", "write failed");
+    }
+    fs::rename(tmp, file);
+}
+
+template<class T>
+void writeRawList(std::ostream& os, const T* data, std::size_t nItems, std::size_t componentsPerItem)
+{
+    os << nItems << "\n(";
+    os.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(nItems * componentsPerItem * sizeof(T)));
+    os << ")";
+}
+
+std::string formatScalar(double v, int precision)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    return buf;
+}
+
+// A cursor over a field file's text, with OpenFOAM comments skipped and the line counted for errors.
+class FieldReader
+{
+public:
+    FieldReader(const fs::path& file) : file_(file.string())
+    {
+        std::ifstream is(file, std::ios::binary);
+        if (!is) throw IOError(file_, 0, "", "cannot open field file");
+        std::ostringstream ss;
+        ss << is.rdbuf();
+        text_ = ss.str();
+    }
+
+    [[noreturn]] void fail(const std::string& what) const { throw IOError(file_, line(), "", what); }
+
+    int line() const { return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(pos_), '\n')); }
+
+    void skipSpaceAndComments()
+    {
+        while (pos_ < text_.size())
+        {
+            if (std::isspace(static_cast<unsigned char>(text_[pos_]))) { ++pos_; }
+            else if (text_.compare(pos_, 2, "//") == 0) { pos_ = text_.find('\n', pos_); if (pos_ == std::string::npos) pos_ = text_.size(); }
+            else if (text_.compare(pos_, 2, "/*") == 0)
+            {
+                const auto end = text_.find("*/", pos_ + 2);
+                if (end == std::string::npos) fail("unterminated /* comment");
+                pos_ = end + 2;
+            }
+            else break;
+        }
+    }
+
+    // The FoamFile { ... } header, parsed as a dictionary.
+    Dictionary readHeader()
+    {
+        skipSpaceAndComments();
+        if (text_.compare(pos_, 8, "FoamFile") != 0) fail("expected the FoamFile header");
+        const auto close = text_.find('}', pos_);
+        if (close == std::string::npos) fail("FoamFile header is not closed");
+        // Parse the header with the dictionary parser, padded with newlines to keep line numbers right.
+        std::string headerText(static_cast<std::size_t>(line() - 1), '\n');
+        headerText += text_.substr(pos_, close + 1 - pos_);
+        pos_ = close + 1;
+        return Dictionary::parse(headerText, file_);
+    }
+
+    long readCount()
+    {
+        skipSpaceAndComments();
+        std::size_t used = 0;
+        long n = -1;
+        try { n = std::stol(text_.substr(pos_, 24), &used); } catch (...) { fail("expected the list size"); }
+        if (n < 0) fail("negative list size");
+        pos_ += used;
+        return n;
+    }
+
+    char peekChar() { skipSpaceAndComments(); return pos_ < text_.size() ? text_[pos_] : '\0'; }
+    void expect(char c)
+    {
+        skipSpaceAndComments();
+        if (pos_ >= text_.size() || text_[pos_] != c) fail(std::string("expected '") + c + "'" + (pos_ >= text_.size() ? " but the file ends" : ""));
+        ++pos_;
+    }
+    // Raw bytes right after '(' (no comment skipping inside binary data).
+    void readRaw(void* out, std::size_t bytes)
+    {
+        if (pos_ + bytes > text_.size()) fail("binary list is truncated");
+        std::memcpy(out, text_.data() + pos_, bytes);
+        pos_ += bytes;
+    }
+    double readNumber()
+    {
+        skipSpaceAndComments();
+        const char* begin = text_.c_str() + pos_;
+        char* end = nullptr;
+        const double v = std::strtod(begin, &end);
+        if (end == begin) fail("expected a number, found '" + text_.substr(pos_, 12) + "'");
+        pos_ += static_cast<std::size_t>(end - begin);
+        return v;
+    }
+
+private:
+    std::string file_;
+    std::string text_;
+    std::size_t pos_ = 0;
+};
+
+// Reads "N ( items )" or "N{item}" in ascii or binary; readItem parses one ascii item into out[k].
+template<class T, int nComponents>
+std::vector<T> readList(FieldReader& in, bool binary, const std::function<T(FieldReader&)>& readItem)
+{
+    const long n = in.readCount();
+    std::vector<T> out(static_cast<std::size_t>(n));
+    if (in.peekChar() == '{')
+    {
+        in.expect('{');
+        const T v = readItem(in);
+        in.expect('}');
+        std::fill(out.begin(), out.end(), v);
+        return out;
+    }
+    in.expect('(');
+    if (binary)
+    {
+        if (n > 0) in.readRaw(out.data(), static_cast<std::size_t>(n) * sizeof(T));
+        static_assert(sizeof(T) % nComponents == 0);
+    }
+    else
+    {
+        for (auto& item : out) item = readItem(in);
+    }
+    in.expect(')');
+    return out;
+}
+
+} // namespace
+
+WriteFormat parseWriteFormat(const std::string& word)
+{
+    if (word == "ascii") return WriteFormat::ascii;
+    if (word == "binary") return WriteFormat::binary;
+    throw std::invalid_argument("unknown format '" + word + "'. Valid formats are: (ascii binary)");
+}
+
+void writeScalarField(const fs::path& file, const std::vector<double>& v, const FieldWriteOptions& o)
+{
+    writeFile(file, "scalarField", o, [&](std::ostream& os) {
+        if (o.format == WriteFormat::binary) { writeRawList(os, v.data(), v.size(), 1); return; }
+        os << v.size() << "\n(\n";
+        for (double x : v) os << formatScalar(x, o.precision) << "\n";
+        os << ")";
+    });
+}
+
+void writeVectorField(const fs::path& file, const std::vector<vector>& v, const FieldWriteOptions& o)
+{
+    static_assert(sizeof(vector) == 3 * sizeof(double), "Eigen::Vector3d must be packed");
+    writeFile(file, "vectorField", o, [&](std::ostream& os) {
+        if (o.format == WriteFormat::binary) { writeRawList(os, v.empty() ? nullptr : v[0].data(), v.size(), 3); return; }
+        os << v.size() << "\n(\n";
+        for (const auto& x : v)
+        {
+            os << "(" << formatScalar(x[0], o.precision) << " " << formatScalar(x[1], o.precision) << " "
+               << formatScalar(x[2], o.precision) << ")\n";
+        }
+        os << ")";
+    });
+}
+
+void writeLabelField(const fs::path& file, const std::vector<label>& v, const FieldWriteOptions& o)
+{
+    static_assert(sizeof(label) == 8, "labels are 64-bit (arch label=64)");
+    writeFile(file, "labelField", o, [&](std::ostream& os) {
+        if (o.format == WriteFormat::binary) { writeRawList(os, v.data(), v.size(), 1); return; }
+        os << v.size() << "\n(\n";
+        for (label x : v) os << x << "\n";
+        os << ")";
+    });
+}
+
+void writeParticleSet(const fs::path& dir, const ParticleSet& set, const FieldWriteOptions& options)
+{
+    set.checkSizes();
+    for (const auto& [name, v] : set.scalarFields()) writeScalarField(dir / name, v, options);
+    for (const auto& [name, v] : set.vectorFields()) writeVectorField(dir / name, v, options);
+    for (const auto& [name, v] : set.labelFields()) writeLabelField(dir / name, v, options);
+}
+
+void readFieldFile(const fs::path& file, ParticleSet& set)
+{
+    FieldReader in(file);
+    const Dictionary header = in.readHeader();
+    const Dictionary& foamFile = header.subDict("FoamFile");
+    const std::string format = foamFile.getWordFrom("format", {"ascii", "binary"});
+    const std::string className = foamFile.getWordFrom("class", {"scalarField", "vectorField", "labelField"});
+    const bool binary = format == "binary";
+    if (binary)
+    {
+        const std::string arch = foamFile.found("arch") ? foamFile.entry("arch").value.at(0).text : archString;
+        if (arch != archString)
+        {
+            throw IOError(file.string(), foamFile.entry("arch").line, "arch",
+                          "unsupported binary layout '" + arch + "', expected '" + archString + "'");
+        }
+    }
+    const std::string name = file.filename().string();
+    if (className == "scalarField")
+    {
+        set.scalarField(name) = readList<double, 1>(in, binary, [](FieldReader& r) { return r.readNumber(); });
+    }
+    else if (className == "labelField")
+    {
+        set.labelField(name) = readList<label, 1>(in, binary, [](FieldReader& r) {
+            const double x = r.readNumber();
+            if (x != static_cast<double>(static_cast<label>(x))) r.fail("expected an integer");
+            return static_cast<label>(x);
+        });
+    }
+    else
+    {
+        set.vectorField(name) = readList<vector, 3>(in, binary, [](FieldReader& r) {
+            r.expect('(');
+            vector v;
+            for (int k = 0; k < 3; ++k) v[k] = r.readNumber();
+            r.expect(')');
+            return v;
+        });
+    }
+}
+
+ParticleSet readParticleSet(const fs::path& dir)
+{
+    if (!fs::is_directory(dir)) throw IOError(dir.string(), 0, "", "particle set folder does not exist");
+    ParticleSet set(dir.filename().string());
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+    {
+        const std::string n = e.path().filename().string();
+        if (e.is_regular_file() && n.find(".tmp.") == std::string::npos && n[0] != '.') files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) readFieldFile(f, set);
+    try { set.checkSizes(); }
+    catch (const std::exception& e) { throw IOError(dir.string(), 0, "", e.what()); }
+    return set;
+}
+
+} // namespace sph

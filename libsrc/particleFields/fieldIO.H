@@ -1,0 +1,42 @@
+// sloshSPH: field files of a particle set, in OpenFOAM's list format.
+//
+//   ascii:   N ( v0 v1 ... )  one item per line; a uniform list may be read as N{v}
+//   binary:  N ( <raw little-endian bytes> )  with arch "LSB;label=64;scalar=64" in the header
+//
+// A binary round trip is bit-exact. Classes: scalarField, vectorField (always 3 components), labelField.
+#pragma once
+
+#include "particleSet.H"
+
+#include <filesystem>
+#include <string>
+
+namespace sph
+{
+
+enum class WriteFormat { ascii, binary };
+
+struct FieldWriteOptions
+{
+    WriteFormat format = WriteFormat::ascii;
+    int precision = 6;     // significant digits in ascii (writePrecision)
+    std::string location;  // FoamFile location, e.g. "0/fluid"
+};
+
+// Write every field of `set` as one file in `dir` (which must exist).
+void writeParticleSet(const std::filesystem::path& dir, const ParticleSet& set, const FieldWriteOptions& options);
+
+// Read every field file in `dir`; the set is named after the folder. Throws IOError on a bad file.
+ParticleSet readParticleSet(const std::filesystem::path& dir);
+
+// Single files (used by the above and by tests).
+void writeScalarField(const std::filesystem::path& file, const std::vector<double>& v, const FieldWriteOptions& o);
+void writeVectorField(const std::filesystem::path& file, const std::vector<vector>& v, const FieldWriteOptions& o);
+void writeLabelField(const std::filesystem::path& file, const std::vector<label>& v, const FieldWriteOptions& o);
+
+// Reads one field file into `set` under the file's name, dispatching on the FoamFile class.
+void readFieldFile(const std::filesystem::path& file, ParticleSet& set);
+
+WriteFormat parseWriteFormat(const std::string& word);  // "ascii" | "binary"
+
+} // namespace sph

@@ -1,0 +1,62 @@
+// sloshSPH: time folders of a case, named as OpenFOAM names them, written so that a crash during a
+// write never leaves a half-written folder that a restart would read.
+//
+//   <case>/<time>/<set>/{positions,U,rho,p,m,id,...}   one folder per particle set
+//   <case>/<time>/uniform/time                         what an exact restart needs
+#pragma once
+
+#include "dictionary.H"
+#include "fieldIO.H"
+#include "particleSet.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+enum class TimeFormatKind { general, fixed, scientific };
+
+struct TimeFormat
+{
+    TimeFormatKind kind = TimeFormatKind::general;
+    int precision = 6;
+};
+
+TimeFormatKind parseTimeFormat(const std::string& word);  // general | fixed | scientific
+
+// The folder name of time t, as C++ iostreams print it with the format and precision.
+std::string timeName(double t, const TimeFormat& format);
+
+// The name of t; when it would equal the name of `previous`, the precision is raised (with a warning
+// on stderr, as OpenFOAM does) until the two differ. `format` keeps the raised precision.
+std::string distinctTimeName(double t, double previous, TimeFormat& format);
+
+struct TimeDir
+{
+    double value = 0;
+    std::string name;
+};
+
+// The folders of `caseDir` whose names parse as numbers, sorted by value.
+std::vector<TimeDir> listTimes(const std::filesystem::path& caseDir);
+
+// OpenFOAM's time selection: ranges like ":0.1,0.2,0.3:0.5,1:" (inclusive, either end open);
+// latestTime keeps the last only; noZero drops time 0. An empty `ranges` keeps all.
+std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::string& ranges, bool latestTime,
+                                 bool noZero);
+
+// Write <case>/<name>/ atomically: everything goes into a hidden folder that is renamed into place
+// only when complete. `uniformTime` is written as <name>/uniform/time.
+void writeTimeFolder(const std::filesystem::path& caseDir, const std::string& name,
+                     const std::vector<const ParticleSet*>& sets, const Dictionary& uniformTime,
+                     const FieldWriteOptions& options);
+
+// The particle sets of a time folder (every sub-folder but uniform/), sorted by name.
+std::vector<ParticleSet> readTimeFolder(const std::filesystem::path& caseDir, const std::string& name);
+
+// Keep only the last `keep` time folders, never touching the first (initial) one (purgeWrite).
+void purgeTimeFolders(const std::filesystem::path& caseDir, int keep);
+
+} // namespace sph

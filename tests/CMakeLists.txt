@@ -1,0 +1,23 @@
+# One GoogleTest executable per library: tests/<library>/*.C. Tests are discovered one by one.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(sloshsph_add_test_suite name dir)
+  file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.C)
+  if(NOT suite_sources)
+    return()
+  endif()
+  add_executable(${name} ${suite_sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SLOSHSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SLOSHSPH_BIN_DIR="${PROJECT_SOURCE_DIR}/platforms/bin")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sloshsph_add_test_suite(testParticleFields particleFields particleFields)
+sloshsph_add_test_suite(testModels models sphModels)
+sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
+sloshsph_add_test_suite(testApplications applications particleFields)
+sloshsph_add_test_suite(testSolver solver sphModels)
