@@ -21,3 +21,14 @@ sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
 sloshsph_add_test_suite(testApplications applications particleFields)
 sloshsph_add_test_suite(testSolver solver sphModels)
+
+# Suites that run the applications need them built first.
+foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticles" "testApplications:sphDictionary"
+             "testApplications:sphFlow" "testSolver:sphFlow" "testApplications:energyBudget")
+  string(REPLACE ":" ";" parts ${pair})
+  list(GET parts 0 suite)
+  list(GET parts 1 app)
+  if(TARGET ${suite} AND TARGET ${app})
+    add_dependencies(${suite} ${app})
+  endif()
+endforeach()

@@ -1,0 +1,65 @@
+// sloshSPH: the density-diffusion term (sphSchemes/densityDiffusion), sum_j D_ij psi_ij . gradW_ij V_j.
+//
+//   none
+//   molteniColagrossi  D_ij = delta h c0, psi_ij = 2 (rho_j - rho_i) x_ji/|x_ji|^2  (Molteni & Colagrossi 2009)
+//   antuono            D_ij = delta h c0, psi_ij = 2 [(rho_j - rho_i) - 1/2 (<grad rho>^L_i + <grad rho>^L_j) . x_ji]
+//                      x_ji/|x_ji|^2  (Antuono et al. 2010, 2012: the delta-SPH term)
+//   deltaLES           D_ij = 2 nu^d_i nu^d_j/(nu^d_i + nu^d_j), nu^d_i = (C_delta l)^2 ||D_i||, with the
+//                      antuono psi (keeping its factor 2; Antuono et al. 2021; physics.md's decisions)
+//
+// Its power, through the compressible energy, is never positive for molteniColagrossi and only to
+// within higher-order terms for the renormalised forms (Antuono et al. 2015). Channel WN_densityDiffusion.
+#pragma once
+
+#include "dictionary.H"
+
+namespace sph
+{
+
+struct DensityDiffusionTerm
+{
+    enum class Type { none, molteniColagrossi, antuono, deltaLES };
+    Type type = Type::none;
+    double delta = 0.1;
+    double Cdelta = 6;
+    double l = 0;
+    double coefficient = 0;  // delta h c0 for the first two
+
+    bool enabled() const { return type != Type::none; }
+    bool needsDensityGradient() const { return type == Type::antuono || type == Type::deltaLES; }
+
+    static DensityDiffusionTerm read(const Dictionary& d, double h, double c0, double lengthScale)
+    {
+        DensityDiffusionTerm t;
+        const std::string w = d.getWordFrom("type", {"none", "molteniColagrossi", "antuono", "deltaLES"});
+        t.type = w == "none" ? Type::none : w == "molteniColagrossi" ? Type::molteniColagrossi
+                                          : w == "antuono" ? Type::antuono : Type::deltaLES;
+        if (t.type == Type::molteniColagrossi || t.type == Type::antuono)
+        {
+            t.delta = d.getScalarOr("delta", 0.1);
+            if (t.delta < 0) throw IOError(d.file(), d.entry("delta").line, "delta", "expected a non-negative delta");
+            t.coefficient = t.delta * h * c0;
+        }
+        if (t.type == Type::deltaLES)
+        {
+            t.Cdelta = d.getScalarOr("Cdelta", 6.0);
+            if (t.Cdelta < 0) throw IOError(d.file(), d.entry("Cdelta").line, "Cdelta", "expected a non-negative constant");
+        }
+        t.l = lengthScale;
+        return t;
+    }
+
+    double nuDelta(double normD) const { return Cdelta * Cdelta * l * l * normD; }
+
+    // psi_ij . gradW, with x_ij = x_i - x_j (so x_ji = -x_ij) and the renormalised density gradients.
+    template<class Vec>
+    double psiDotGradW(double rhoi, double rhoj, const Vec& gradRhoi, const Vec& gradRhoj, const Vec& xij,
+                       double r2, const Vec& gradW) const
+    {
+        double jump = rhoj - rhoi;
+        if (type != Type::molteniColagrossi) jump += 0.5 * (gradRhoi + gradRhoj).dot(xij);
+        return -2 * jump * xij.dot(gradW) / r2;
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,835 @@
+#include "flowSolver.H"
+
+#include <Eigen/Dense>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sph
+{
+
+namespace
+{
+
+// Reductions run over fixed chunks of particles: the sums do not depend on the thread count.
+constexpr std::size_t chunkSize = 256;
+
+std::size_t chunkCount(std::size_t n) { return (n + chunkSize - 1) / chunkSize; }
+
+template<class Vec>
+Vec toDim(const vector& v)
+{
+    Vec r;
+    for (int a = 0; a < Vec::RowsAtCompileTime; ++a) r[a] = v[a];
+    return r;
+}
+
+template<class Vec>
+vector to3(const Vec& v)
+{
+    vector r = vector::Zero();
+    for (int a = 0; a < Vec::RowsAtCompileTime; ++a) r[a] = v[a];
+    return r;
+}
+
+// Minimum eigenvalue of the symmetric part of a small matrix.
+template<int D>
+double minSymmetricEigenvalue(const Eigen::Matrix<double, D, D>& B)
+{
+    const Eigen::Matrix<double, D, D> S = 0.5 * (B + B.transpose());
+    if constexpr (D == 2)
+    {
+        const double tr = S(0, 0) + S(1, 1);
+        const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(0, 1);
+        return 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+    }
+    else
+    {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es(S, Eigen::EigenvaluesOnly);
+        return es.eigenvalues()[0];
+    }
+}
+
+} // namespace
+
+template<int D>
+FlowSolver<D>::FlowSolver(const FlowSettings& settings, const ParticleSet& fluid)
+    : settings_(settings),
+      kernel_(settings.schemes.kernel, D, settings.schemes.h),
+      h_(settings.schemes.h),
+      support_(kernel_.supportRadius()),
+      support2_(support_ * support_)
+{
+    if (settings.tank.dimension != D) throw std::invalid_argument("the tank's dimension does not match the solver's");
+    const std::size_t N = fluid.size();
+    m_ = fluid.scalarField("m");
+    id_ = fluid.labelField("id");
+    state_.x.resize(N);
+    state_.u.resize(N);
+    state_.rho = fluid.scalarField("rho");
+    const auto& x = fluid.positions();
+    const auto& U = fluid.vectorField("U");
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        state_.x[i] = toDim<Vec>(x[i]);
+        state_.u[i] = toDim<Vec>(U[i]);
+    }
+    settings_.schemes.particleShifting.WdxInverse = 1.0 / kernel_.W(settings.tank.dx);
+    for (auto& k : k_)
+    {
+        k.dx.resize(N);
+        k.du.resize(N);
+        k.drho.resize(N);
+    }
+}
+
+template<int D>
+typename FlowSolver<D>::Vec FlowSolver<D>::wallOffset(double t) const
+{
+    if (settings_.motion.frame == Frame::tank) return Vec::Zero();
+    const auto& m = settings_.motion.motion;
+    return toDim<Vec>(m.displacement(t) * m.direction());
+}
+
+template<int D>
+typename FlowSolver<D>::Vec FlowSolver<D>::wallVelocity(double t) const
+{
+    if (settings_.motion.frame == Frame::tank) return Vec::Zero();
+    const auto& m = settings_.motion.motion;
+    return toDim<Vec>(m.velocity(t) * m.direction());
+}
+
+template<int D>
+typename FlowSolver<D>::Vec FlowSolver<D>::bodyForce(double t) const
+{
+    Vec f = toDim<Vec>(settings_.gravity);
+    if (settings_.motion.frame == Frame::tank)
+    {
+        const auto& m = settings_.motion.motion;
+        f -= toDim<Vec>(m.acceleration(t) * m.direction());
+    }
+    return f;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Sources: the fluid, its periodic images, then the mirror ghosts of the walls (Colagrossi & Landrini
+// 2003). Images are built axis by axis from what exists so far, so corners get their images; ghosts
+// likewise, so a corner gets the point reflection through both walls.
+template<int D>
+void FlowSolver<D>::buildSources(const State& s, double t)
+{
+    const std::size_t N = size();
+    const Tank& tank = settings_.tank;
+    const double rho0 = settings_.transport.rho0, c0 = settings_.transport.c0;
+    const Vec offset = wallOffset(t);
+    const Vec Uw = wallVelocity(t);
+    // The force per unit mass in the walls' frame, for the ghosts' hydrostatic pressure correction.
+    const auto& motion = settings_.motion.motion;
+    const Vec fWall = toDim<Vec>(settings_.gravity - motion.acceleration(t) * motion.direction());
+    const bool noSlip = settings_.schemes.walls.type == WallCondition::Type::noSlip;
+
+    xs_.assign(s.x.begin(), s.x.end());
+    us_.assign(s.u.begin(), s.u.end());
+    rhos_.assign(s.rho.begin(), s.rho.end());
+    ps_.assign(p_.begin(), p_.end());
+    Vs_.assign(V_.begin(), V_.end());
+    parent_.resize(N);
+    for (std::size_t i = 0; i < N; ++i) parent_[i] = static_cast<int>(i);
+    reflect_.assign(N, 0);
+
+    // Where each source's mirror chain starts (itself for the fluid and images): the ghost pressure's
+    // hydrostatic correction spans from there.
+    std::vector<Vec> origin(s.x.begin(), s.x.end());
+    auto copySource = [&](std::size_t k) {
+        xs_.push_back(xs_[k]);
+        us_.push_back(us_[k]);
+        rhos_.push_back(rhos_[k]);
+        ps_.push_back(ps_[k]);
+        Vs_.push_back(Vs_[k]);
+        parent_.push_back(parent_[k]);
+        reflect_.push_back(reflect_[k]);
+        origin.push_back(origin[k]);
+    };
+
+    for (int a = 0; a < D; ++a)
+    {
+        if (tank.side(a, false) != BoundaryType::periodic) continue;
+        const double lo = tank.min[a] + offset[a], hi = tank.max[a] + offset[a], period = hi - lo;
+        const std::size_t existing = xs_.size();
+        for (std::size_t k = 0; k < existing; ++k)
+        {
+            const double xa = xs_[k][a];
+            if (xa < lo + support_) { copySource(k); xs_.back()[a] += period; origin.back()[a] += period; }
+            if (xa > hi - support_) { copySource(k); xs_.back()[a] -= period; origin.back()[a] -= period; }
+        }
+    }
+    nImagesEnd_ = xs_.size();
+
+    for (int a = 0; a < D; ++a)
+    {
+        const std::size_t existing = xs_.size();
+        for (int upper = 0; upper < 2; ++upper)
+        {
+            if (tank.side(a, upper) != BoundaryType::wall) continue;
+            const double w = (upper ? tank.max[a] : tank.min[a]) + offset[a];
+            for (std::size_t k = 0; k < existing; ++k)
+            {
+                const double d = upper ? w - xs_[k][a] : xs_[k][a] - w;
+                if (d >= support_ || d < 0) continue;
+                copySource(k);
+                const std::size_t g = xs_.size() - 1;
+                xs_[g][a] = 2 * w - xs_[k][a];
+                // Free slip: the normal velocity relative to the wall reverses.
+                us_[g][a] = 2 * Uw[a] - us_[k][a];
+                reflect_[g] = static_cast<std::uint8_t>(reflect_[k] | (1u << a));
+            }
+        }
+    }
+    uvs_.assign(us_.begin(), us_.end());
+    // Ghost pressure: the parent's, corrected hydrostatically across the wall (Marrone et al. 2011);
+    // density from the state equation. No slip: the ghost's viscous velocity is 2 U_w - u.
+    for (std::size_t g = nImagesEnd_; g < xs_.size(); ++g)
+    {
+        const std::size_t k = static_cast<std::size_t>(parent_[g]);
+        ps_[g] = p_[k] + rho0 * fWall.dot(xs_[g] - origin[g]);
+        rhos_[g] = rho0 + ps_[g] / (c0 * c0);
+        Vs_[g] = m_[k] / rhos_[g];
+        if (noSlip) uvs_[g] = 2 * Uw - s.u[k];
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------
+template<int D>
+void FlowSolver<D>::buildNeighbourLists()
+{
+    const std::size_t N = size();
+    const std::size_t S = xs_.size();
+    // A grid over the sources' bounding box, cells one support radius wide.
+    Vec lo = Vec::Constant(HUGE_VAL), hi = Vec::Constant(-HUGE_VAL);
+    for (std::size_t k = 0; k < S; ++k)
+    {
+        lo = lo.cwiseMin(xs_[k]);
+        hi = hi.cwiseMax(xs_[k]);
+    }
+    std::array<long, 3> n{1, 1, 1};
+    for (int a = 0; a < D; ++a) n[a] = std::max<long>(1, static_cast<long>((hi[a] - lo[a]) / support_) + 1);
+    const long nCells = n[0] * n[1] * n[2];
+    if (nCells > 64 * static_cast<long>(S) + 1024)
+    {
+        std::ostringstream os;
+        os << "particles spread over " << (hi - lo).transpose() << ": far outside the tank";
+        throw FlowFailure(os.str());
+    }
+    auto cellCoord = [&](const Vec& x, int a) {
+        return std::min<long>(n[a] - 1, std::max<long>(0, static_cast<long>((x[a] - lo[a]) / support_)));
+    };
+    auto cellIndex = [&](const Vec& x) {
+        long c = 0;
+        for (int a = D - 1; a >= 0; --a) c = c * n[a] + cellCoord(x, a);
+        return c;
+    };
+    // Counting sort of the sources by cell (stable, so the order is deterministic).
+    cellStart_.assign(static_cast<std::size_t>(nCells) + 1, 0);
+    std::vector<int> cellOf(S);
+    for (std::size_t k = 0; k < S; ++k)
+    {
+        cellOf[k] = static_cast<int>(cellIndex(xs_[k]));
+        ++cellStart_[static_cast<std::size_t>(cellOf[k]) + 1];
+    }
+    for (long c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
+    cellSources_.resize(S);
+    {
+        std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+        for (std::size_t k = 0; k < S; ++k) cellSources_[fill[cellOf[k]]++] = static_cast<int>(k);
+    }
+
+    auto forNeighbours = [&](std::size_t i, auto&& visit) {
+        const Vec& xi = xs_[i];
+        std::array<long, 3> c{0, 0, 0};
+        for (int a = 0; a < D; ++a) c[a] = cellCoord(xi, a);
+        const long zLo = D == 3 ? std::max<long>(0, c[2] - 1) : 0, zHi = D == 3 ? std::min<long>(n[2] - 1, c[2] + 1) : 0;
+        for (long cz = zLo; cz <= zHi; ++cz)
+            for (long cy = std::max<long>(0, c[1] - 1); cy <= std::min<long>(n[1] - 1, c[1] + 1); ++cy)
+            {
+                const long row = (cz * n[1] + cy) * n[0];
+                const long x0 = std::max<long>(0, c[0] - 1), x1 = std::min<long>(n[0] - 1, c[0] + 1);
+                // Cells x0..x1 of one row are contiguous in the sorted order.
+                for (int q = cellStart_[row + x0]; q < cellStart_[row + x1 + 1]; ++q)
+                {
+                    const int k = cellSources_[q];
+                    if (static_cast<std::size_t>(k) == i) continue;
+                    if ((xs_[k] - xi).squaredNorm() < support2_) visit(k);
+                }
+            }
+    };
+
+    nbrStart_.assign(N + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        std::size_t count = 0;
+        forNeighbours(i, [&](int) { ++count; });
+        nbrStart_[i + 1] = count;
+    }
+    for (std::size_t i = 0; i < N; ++i) nbrStart_[i + 1] += nbrStart_[i];
+    nbrIndex_.resize(nbrStart_[N]);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        std::size_t q = nbrStart_[i];
+        forNeighbours(i, [&](int k) { nbrIndex_[q++] = k; });
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Renormalisation pass: L_i = [sum_j x_ji (x) gradW V_j]^-1, lambda_i, the renormalised density and
+// velocity gradients, nu^T, nu^d, the free-surface normal and the raw shifting velocity.
+template<int D>
+void FlowSolver<D>::renormalisationPass(const State& s)
+{
+    const std::size_t N = size();
+    const SphSchemes& sc = settings_.schemes;
+    const bool gradRho = sc.densityDiffusion.needsDensityGradient();
+    const bool gradU = sc.needsVelocityGradient();
+    const bool shift = sc.particleShifting.enabled();
+    const bool renorm = sc.needsRenormalisation();
+    L_.resize(N);
+    lambda_.assign(N, 1.0);
+    gradRho_.assign(N, Vec::Zero());
+    normal_.assign(N, Vec::Zero());
+    du_.assign(N, Vec::Zero());
+    nuT_.assign(N, 0.0);
+    nuD_.assign(N, 0.0);
+    if (!renorm && !shift) return;
+    const auto& shifting = sc.particleShifting;
+
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        const Vec xi = s.x[i];
+        const Vec ui = s.u[i];
+        const double rhoi = s.rho[i];
+        Mat B = Mat::Zero(), G = Mat::Zero();
+        Vec sumGrad = Vec::Zero(), sumRho = Vec::Zero(), sumShift = Vec::Zero();
+        for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+        {
+            const int j = nbrIndex_[q];
+            const Vec xij = xi - xs_[j];
+            const double r = xij.norm();
+            const Vec gradVj = kernel_.F(r) * Vs_[j] * xij;
+            if (renorm)
+            {
+                B.noalias() -= xij * gradVj.transpose();
+                sumGrad += gradVj;
+                if (gradRho) sumRho += (rhos_[j] - rhoi) * gradVj;
+                if (gradU) G.noalias() += (us_[j] - ui) * gradVj.transpose();
+            }
+            if (shift) sumShift += shifting.weight(kernel_.W(r)) * gradVj;
+        }
+        if (renorm)
+        {
+            lambda_[i] = minSymmetricEigenvalue<D>(B);
+            // A particle with too few neighbours (a splash) keeps the plain gradients.
+            const double det = B.determinant();
+            Mat L = Mat::Identity();
+            if (std::abs(det) > 1e-6) L = B.inverse();
+            L_[i] = L;
+            const Vec nu = L * sumGrad;
+            const double nn = nu.norm();
+            normal_[i] = nn > 0 ? Vec(-nu / nn) : Vec::Zero();
+            if (gradRho) gradRho_[i] = L * sumRho;
+            if (gradU)
+            {
+                const Mat gu = G * L.transpose();
+                const Mat Dm = 0.5 * (gu + gu.transpose());
+                const double normD = std::sqrt(2 * Dm.squaredNorm());
+                if (sc.turbulence.enabled()) nuT_[i] = sc.turbulence.nuT(normD);
+                if (sc.densityDiffusion.type == DensityDiffusionTerm::Type::deltaLES) nuD_[i] = sc.densityDiffusion.nuDelta(normD);
+            }
+        }
+        if (shift) du_[i] = shifting.prefactor() * sumShift;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Marrone et al. 2010: lambda thresholds and the scan test; then the band within 2h of the surface;
+// then the shifting velocity's free-surface treatment and its limiter.
+template<int D>
+void FlowSolver<D>::freeSurfacePass(const State& s)
+{
+    const std::size_t N = size();
+    const SphSchemes& sc = settings_.schemes;
+    const auto& fs = sc.freeSurface;
+    if (fs.enabled())
+    {
+        flag_.assign(N, SurfaceFlag::interior);
+        const double hs = fs.scanRadius * h_;
+        const double sqrt2hs = std::sqrt(2.0) * hs;
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            const double l = lambda_[i];
+            if (l <= fs.lambdaSurface) { flag_[i] = SurfaceFlag::surface; continue; }
+            if (l > fs.lambdaInterior) continue;
+            const Vec n = normal_[i];
+            const Vec T = s.x[i] + hs * n;
+            bool covered = false;
+            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1] && !covered; ++q)
+            {
+                const int j = nbrIndex_[q];
+                const Vec xji = xs_[j] - s.x[i];
+                const Vec xjT = xs_[j] - T;
+                if (xji.norm() >= sqrt2hs) covered = xjT.norm() < hs;
+                else
+                {
+                    const double normal = n.dot(xjT);
+                    const double tangential = (xjT - normal * n).norm();
+                    covered = std::abs(normal) + tangential < hs;
+                }
+            }
+            if (!covered) flag_[i] = SurfaceFlag::surface;
+        }
+        // The band: within one support radius (2h) of a surface particle (ghosts carry their parent's flag).
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            if (flag_[i] == SurfaceFlag::surface) continue;
+            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+            {
+                const int parent = parent_[nbrIndex_[q]];
+                // Reading flag_[parent] while others write band flags is safe: only surface flags
+                // (set in the pass above) are read.
+                if (flag_[parent] == SurfaceFlag::surface) { flag_[i] = SurfaceFlag::band; break; }
+            }
+        }
+    }
+    const auto& shifting = sc.particleShifting;
+    if (!shifting.enabled()) return;
+    const double maxDu = shifting.maxShift * shifting.Uref;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        Vec du = du_[i];
+        if (fs.enabled())
+        {
+            const double l = lambda_[i];
+            if (l < shifting.lambdaZero) du.setZero();
+            else if (l <= shifting.lambdaInterior || flag_[i] != SurfaceFlag::interior)
+            {
+                const Vec n = normal_[i];
+                du -= n * n.dot(du);
+            }
+        }
+        const double norm = du.norm();
+        if (norm > maxDu) du *= maxDu / norm;
+        du_[i] = du;
+    }
+}
+
+// The ghosts' and images' share of the renormalisation pass: copied from the parent, mirrored for ghosts.
+template<int D>
+void FlowSolver<D>::updateSourceAuxiliaries(double t)
+{
+    const std::size_t S = xs_.size();
+    const double rho0 = settings_.transport.rho0, c0 = settings_.transport.c0;
+    const auto& motion = settings_.motion.motion;
+    const Vec fWall = toDim<Vec>(settings_.gravity - motion.acceleration(t) * motion.direction());
+    const Vec hydrostaticGradient = rho0 * fWall / (c0 * c0);
+    dus_.resize(S);
+    gradRhos_.resize(S);
+    nuTs_.resize(S);
+    nuDs_.resize(S);
+    for (std::size_t k = 0; k < S; ++k)
+    {
+        const std::size_t pk = static_cast<std::size_t>(parent_[k]);
+        Vec du = du_[pk], g = gradRho_[pk];
+        for (int a = 0; a < D; ++a)
+        {
+            if (!(reflect_[k] & (1u << a))) continue;
+            du[a] = -du[a];
+            // The ghost's density field continues the hydrostatic field across the wall.
+            g[a] = -g[a] + 2 * hydrostaticGradient[a];
+        }
+        dus_[k] = du;
+        gradRhos_[k] = g;
+        nuTs_[k] = nuT_[pk];
+        nuDs_[k] = nuD_[pk];
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The force pass: d rho/dt, du/dt, dx/dt and each channel's power (physics.md 3.4).
+template<int D>
+void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageInfo& info)
+{
+    const std::size_t N = size();
+    const SphSchemes& sc = settings_.schemes;
+    const double rho0 = settings_.transport.rho0;
+    const double K = ViscosityTerm::K(D);
+    const bool ale = sc.continuity.ale();
+    const bool tic = sc.pressureGradient.tensileControl();
+    const bool visc = sc.viscosity.enabled();
+    const bool artificial = sc.viscosity.type == ViscosityTerm::Type::artificial;
+    const bool turb = sc.turbulence.enabled();
+    const auto& diffusion = sc.densityDiffusion;
+    const bool diff = diffusion.enabled();
+    const bool lesDiffusion = diffusion.type == DensityDiffusionTerm::Type::deltaLES;
+    const bool shift = sc.particleShifting.enabled();
+    const bool fsOn = sc.freeSurface.enabled();
+    const double nuEff = sc.viscosity.nuEff;
+    const Vec f = bodyForce(t);
+    const Vec g = toDim<Vec>(settings_.gravity);
+    const std::size_t firstGhost = nImagesEnd_;
+    const Vec Uw = wallVelocity(t);
+    const bool tankFrame = settings_.motion.frame == Frame::tank;
+    const Vec aTank = f - g;  // -a_T in the tank frame, 0 in the inertial frame
+
+    const std::size_t nChunks = chunkCount(N);
+    // Per chunk: channel powers, the walls' force per term (pressure, viscous, turbulent), maxima.
+    struct ChunkSums
+    {
+        ChannelArray power{};
+        Vec wallPressureForce = Vec::Zero(), wallViscousForce = Vec::Zero(), wallTurbulentForce = Vec::Zero();
+        double maxAcc = 0, maxNuT = 0, maxNuD = 0;
+    };
+    std::vector<ChunkSums> chunks(nChunks);
+
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t c = 0; c < nChunks; ++c)
+    {
+        ChunkSums& cs = chunks[c];
+        const std::size_t iEnd = std::min(N, (c + 1) * chunkSize);
+        for (std::size_t i = c * chunkSize; i < iEnd; ++i)
+        {
+            const Vec xi = s.x[i], ui = s.u[i];
+            const double rhoi = s.rho[i], pi = p_[i];
+            const Vec dui = du_[i];
+            const Vec gradRhoi = gradRho_[i];
+            const double nuTi = nuT_[i], nuDi = nuD_[i];
+            const bool nearSurface = fsOn && flag_[i] != SurfaceFlag::interior;
+
+            Vec aP = Vec::Zero(), aPw = Vec::Zero(), aV = Vec::Zero(), aVw = Vec::Zero(), aT = Vec::Zero(),
+                aTw = Vec::Zero(), aA = Vec::Zero();
+            double dDiv = 0, dDivW = 0, dDiff = 0, dAle = 0;
+
+            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+            {
+                const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
+                const Vec xij = xi - xs_[j];
+                const double r2 = xij.squaredNorm();
+                const double r = std::sqrt(r2);
+                const Vec gradW = kernel_.F(r) * xij;
+                const double Vj = Vs_[j];
+                const bool ghost = j >= firstGhost;
+                const Vec uji = us_[j] - ui;
+
+                // Pressure gradient and the continuity divergence (the pair whose powers cancel).
+                const double Pij = tic ? sc.pressureGradient.pairPressure(pi, ps_[j], nearSurface) : ps_[j] + pi;
+                const Vec ap = (-Pij * Vj) * gradW;
+                const double dd = ContinuityTerm::divergence(rhoi, uji, gradW, Vj);
+                if (ghost) { aPw += ap; dDivW += dd; }
+                else { aP += ap; dDiv += dd; }
+
+                if (ale)
+                {
+                    dAle += ContinuityTerm::aleFlux(rhoi, rhos_[j], dui, dus_[j], gradW, Vj);
+                    aA += ContinuityTerm::aleMomentum(ui, us_[j], dui, dus_[j], gradW, Vj);
+                }
+                if (visc || turb)
+                {
+                    const Vec uvji = uvs_[j] - ui;
+                    const Vec base = (ViscosityTerm::pi(uvji, xij, r2) * Vj) * gradW;
+                    if (visc) { if (ghost) aVw += base; else aV += base; }
+                    if (turb)
+                    {
+                        const Vec at = TurbulenceTerm::harmonicMean(nuTi, nuTs_[j]) * base;
+                        if (ghost) aTw += at; else aT += at;
+                    }
+                }
+                if (diff)
+                {
+                    const double coeff = lesDiffusion ? TurbulenceTerm::harmonicMean(nuDi, nuDs_[j]) : diffusion.coefficient;
+                    dDiff += coeff * diffusion.psiDotGradW(rhoi, rhos_[j], gradRhoi, gradRhos_[j], xij, r2, gradW) * Vj;
+                }
+            }
+
+            // Assemble: 1/rho_i for the pressure gradient, (rho0/rho_i) K for the viscous terms.
+            const double invRho = 1.0 / rhoi;
+            const double viscFactor = rho0 * invRho * K;
+            aP *= invRho;
+            aPw *= invRho;
+            aV *= viscFactor * nuEff;
+            aVw *= viscFactor * nuEff;
+            aT *= viscFactor;
+            aTw *= viscFactor;
+            aA *= rho0 * invRho;
+            const Vec acc = aP + aPw + aV + aVw + aT + aTw + aA + f;
+            out.du[i] = acc;
+            out.drho[i] = dDiv + dDivW + dDiff + dAle;
+            out.dx[i] = shift ? Vec(ui + dui) : ui;
+
+            // Powers: m u . a for momentum contributions, m p/rho^2 . drho for continuity ones.
+            const double mi = m_[i];
+            const double e = mi * pi * invRho * invRho;
+            auto& P = cs.power;
+            P[int(Channel::wall)] += mi * ui.dot(aPw) + e * dDivW;
+            if (tic) P[int(Channel::tensileControl)] += mi * ui.dot(aP) + e * dDiv;
+            if (visc) P[int(artificial ? Channel::artificialViscosity : Channel::viscous)] += mi * ui.dot(aV + aVw);
+            if (turb) P[int(Channel::turbulent)] += mi * ui.dot(aT + aTw);
+            if (diff) P[int(Channel::densityDiffusion)] += e * dDiff;
+            // The transport velocity moves the particle through the gravity potential: -m g.du.
+            if (ale) P[int(Channel::shifting)] += mi * ui.dot(aA) + e * dAle;
+            if (shift) P[int(Channel::shifting)] -= mi * g.dot(dui);
+            if (tankFrame) P[int(Channel::external)] += mi * ui.dot(aTank);
+            cs.wallPressureForce += mi * aPw;
+            cs.wallViscousForce += mi * aVw;
+            cs.wallTurbulentForce += mi * aTw;
+            cs.maxAcc = std::max(cs.maxAcc, acc.norm());
+            cs.maxNuT = std::max(cs.maxNuT, nuTi);
+            cs.maxNuD = std::max(cs.maxNuD, nuDi);
+        }
+    }
+
+    info = StageInfo{};
+    Vec Fp = Vec::Zero(), Fv = Vec::Zero(), Ft = Vec::Zero();
+    for (const auto& cs : chunks)
+    {
+        for (int k = 0; k < nChannels; ++k) info.power[k] += cs.power[k];
+        Fp += cs.wallPressureForce;
+        Fv += cs.wallViscousForce;
+        Ft += cs.wallTurbulentForce;
+        info.maxAcceleration = std::max(info.maxAcceleration, cs.maxAcc);
+        info.maxNuT = std::max(info.maxNuT, cs.maxNuT);
+        info.maxNuDelta = std::max(info.maxNuDelta, cs.maxNuD);
+    }
+    if (!tankFrame)
+    {
+        // In the inertial frame the walls' work F.U_w is the external power; the rest of each term's
+        // ghost-pair power stays in its own channel.
+        info.power[int(Channel::external)] = (Fp + Fv + Ft).dot(Uw);
+        info.power[int(Channel::wall)] -= Fp.dot(Uw);
+        if (visc) info.power[int(artificial ? Channel::artificialViscosity : Channel::viscous)] -= Fv.dot(Uw);
+        if (turb) info.power[int(Channel::turbulent)] -= Ft.dot(Uw);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------
+template<int D>
+void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInfo& info)
+{
+    const std::size_t N = size();
+    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
+    p_.resize(N);
+    V_.resize(N);
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        p_[i] = c02 * (s.rho[i] - rho0);
+        V_[i] = m_[i] / s.rho[i];
+    }
+    out.dx.resize(N);
+    out.du.resize(N);
+    out.drho.resize(N);
+    buildSources(s, t);
+    buildNeighbourLists();
+    renormalisationPass(s);
+    if (settings_.schemes.freeSurface.enabled() || settings_.schemes.particleShifting.enabled()) freeSurfacePass(s);
+    updateSourceAuxiliaries(t);
+    forcePass(s, t, out, info);
+}
+
+template<int D>
+double FlowSolver<D>::stableDeltaT(const StageInfo& info) const
+{
+    const auto& c = settings_.timeStep;
+    double dt = c.maxCFL * h_ / settings_.transport.c0;
+    const double nu = settings_.schemes.viscosity.nuEff + info.maxNuT;
+    if (nu > 0) dt = std::min(dt, c.maxViscousNumber * h_ * h_ / nu);
+    if (info.maxNuDelta > 0) dt = std::min(dt, c.maxViscousNumber * h_ * h_ / info.maxNuDelta);
+    if (info.maxAcceleration > 0) dt = std::min(dt, c.maxForceNumber * std::sqrt(h_ / info.maxAcceleration));
+    return dt;
+}
+
+template<int D>
+void FlowSolver<D>::checkState(const State& s, double t) const
+{
+    const Tank& tank = settings_.tank;
+    const Vec offset = wallOffset(t);
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        const bool finite = s.x[i].allFinite() && s.u[i].allFinite() && std::isfinite(s.rho[i]);
+        auto where = [&] {
+            std::ostringstream os;
+            os << "particle id " << id_[i] << " at (" << s.x[i].transpose() << ") with velocity (" << s.u[i].transpose()
+               << "), density " << s.rho[i] << ", at time " << t;
+            return os.str();
+        };
+        if (!finite) throw FlowFailure("a NaN or Inf appeared: " + where());
+        if (!(s.rho[i] > 0)) throw FlowFailure("a non-positive density appeared: " + where());
+        for (int a = 0; a < D; ++a)
+        {
+            if (tank.side(a, false) == BoundaryType::periodic) continue;
+            // A wall is crossed at its plane; an open side lets a splash go up to 50 support radii out.
+            const double openMargin = 50 * support_;
+            const double lo = tank.min[a] + offset[a] - (tank.side(a, false) == BoundaryType::open ? openMargin : 0.0);
+            const double hi = tank.max[a] + offset[a] + (tank.side(a, true) == BoundaryType::open ? openMargin : 0.0);
+            if (s.x[i][a] < lo || s.x[i][a] > hi)
+            {
+                throw FlowFailure("a particle left the domain through " + tankSideNames()[2 * a + (s.x[i][a] > hi)] + ": "
+                                  + where());
+            }
+        }
+    }
+}
+
+template<int D>
+void FlowSolver<D>::wrapPeriodic(State& s) const
+{
+    const Tank& tank = settings_.tank;
+    for (int a = 0; a < D; ++a)
+    {
+        if (tank.side(a, false) != BoundaryType::periodic) continue;
+        const double lo = tank.min[a], period = tank.max[a] - tank.min[a];
+        for (auto& x : s.x)
+        {
+            if (x[a] < lo) x[a] += period;
+            else if (x[a] >= lo + period) x[a] -= period;
+        }
+    }
+}
+
+template<int D>
+double FlowSolver<D>::step(double t, double dtMax)
+{
+    const std::size_t N = size();
+    StageInfo info[4];
+    evaluate(state_, t, k_[0], info[0]);
+    const double dt = std::min(stableDeltaT(info[0]), dtMax);
+
+    auto combine = [&](const Derivative& k, double a) {
+        stageState_.x.resize(N);
+        stageState_.u.resize(N);
+        stageState_.rho.resize(N);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            stageState_.x[i] = state_.x[i] + a * k.dx[i];
+            stageState_.u[i] = state_.u[i] + a * k.du[i];
+            stageState_.rho[i] = state_.rho[i] + a * k.drho[i];
+        }
+        wrapPeriodic(stageState_);
+    };
+    combine(k_[0], 0.5 * dt);
+    evaluate(stageState_, t + 0.5 * dt, k_[1], info[1]);
+    combine(k_[1], 0.5 * dt);
+    evaluate(stageState_, t + 0.5 * dt, k_[2], info[2]);
+    combine(k_[2], dt);
+    evaluate(stageState_, t + dt, k_[3], info[3]);
+
+    State next;
+    next.x.resize(N);
+    next.u.resize(N);
+    next.rho.resize(N);
+    const double w1 = dt / 6, w2 = dt / 3;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        next.x[i] = state_.x[i] + w1 * (k_[0].dx[i] + k_[3].dx[i]) + w2 * (k_[1].dx[i] + k_[2].dx[i]);
+        next.u[i] = state_.u[i] + w1 * (k_[0].du[i] + k_[3].du[i]) + w2 * (k_[1].du[i] + k_[2].du[i]);
+        next.rho[i] = state_.rho[i] + w1 * (k_[0].drho[i] + k_[3].drho[i]) + w2 * (k_[1].drho[i] + k_[2].drho[i]);
+    }
+    wrapPeriodic(next);
+    checkState(next, t + dt);
+    state_ = std::move(next);
+    // The works with the same weights as the state (physics.md 3.5).
+    for (int c = 0; c < nChannels; ++c)
+    {
+        works_[c] += w1 * (info[0].power[c] + info[3].power[c]) + w2 * (info[1].power[c] + info[2].power[c]);
+    }
+    lastPowers_ = info[0].power;
+    return dt;
+}
+
+template<int D>
+typename FlowSolver<D>::Energies FlowSolver<D>::energies(const State& s) const
+{
+    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
+    const Vec g = toDim<Vec>(settings_.gravity);
+    const std::size_t N = size();
+    std::vector<Energies> chunks(chunkCount(N));
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < chunks.size(); ++c)
+    {
+        Energies e;
+        for (std::size_t i = c * chunkSize; i < std::min(N, (c + 1) * chunkSize); ++i)
+        {
+            e.EK += 0.5 * m_[i] * s.u[i].squaredNorm();
+            e.EP -= m_[i] * g.dot(s.x[i]);
+            // e(rho) = c0^2 [ln(rho/rho0) + rho0/rho - 1]: the integral of p/rho^2 (physics.md 3.1)
+            const double ratio = rho0 / s.rho[i];
+            e.EC += m_[i] * c02 * (-std::log(ratio) + ratio - 1);
+        }
+        chunks[c] = e;
+    }
+    Energies total;
+    for (const auto& e : chunks)
+    {
+        total.EK += e.EK;
+        total.EP += e.EP;
+        total.EC += e.EC;
+    }
+    return total;
+}
+
+template<int D>
+ParticleSet FlowSolver<D>::toParticleSet(const std::string& name) const
+{
+    ParticleSet set(name);
+    const std::size_t N = size();
+    auto& x = set.positions();
+    auto& U = set.vectorField("U");
+    auto& rho = set.scalarField("rho");
+    auto& p = set.scalarField("p");
+    x.resize(N);
+    U.resize(N);
+    rho = state_.rho;
+    p.resize(N);
+    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        x[i] = to3(state_.x[i]);
+        U[i] = to3(state_.u[i]);
+        p[i] = c02 * (state_.rho[i] - rho0);
+    }
+    set.scalarField("m") = m_;
+    set.labelField("id") = id_;
+    return set;
+}
+
+template<int D>
+typename FlowSolver<D>::Diagnostics FlowSolver<D>::diagnostics() const
+{
+    Diagnostics d;
+    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
+    d.pMin = HUGE_VAL;
+    d.pMax = -HUGE_VAL;
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        const double p = c02 * (state_.rho[i] - rho0);
+        d.pMin = std::min(d.pMin, p);
+        d.pMax = std::max(d.pMax, p);
+        d.UMax = std::max(d.UMax, state_.u[i].norm());
+    }
+    if (settings_.schemes.freeSurface.enabled() && flag_.size() == size())
+    {
+        d.freeSurfaceCount = std::count(flag_.begin(), flag_.end(), SurfaceFlag::surface);
+    }
+    return d;
+}
+
+template class FlowSolver<2>;
+template class FlowSolver<3>;
+
+} // namespace sph

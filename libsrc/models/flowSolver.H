@@ -1,0 +1,178 @@
+// sloshSPH: the weakly-compressible SPH right-hand side and its RK4 integration, in 2D or 3D.
+//
+// One evaluation of the right-hand side, for the terms the case switched on only:
+//   1. state equation p = c0^2 (rho - rho0), volumes V = m/rho;
+//   2. source particles: the fluid, its periodic images and the walls' mirror ghosts;
+//   3. neighbour lists from a cell-linked list (cells of one support radius);
+//   4. [renormalisation pass] L_i, lambda_i, <grad rho>, <grad u>, nu^T, nu^d, raw shifting sum;
+//   5. [free surface] Marrone's scan test and the band; the shifting velocity's limiter and projection;
+//   6. the force pass: continuity, momentum, transport velocity and every energy channel's power.
+// Each target particle gathers from its neighbours in a fixed order, and every reduction runs over
+// fixed chunks, so the result does not depend on the thread count.
+#pragma once
+
+#include "caseProperties.H"
+#include "energyChannels.H"
+#include "kernel.H"
+#include "particleSet.H"
+#include "sphSchemes.H"
+#include "tankMotion.H"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+struct TimeStepControls
+{
+    double maxCFL = 1.0;            // dt <= maxCFL h / c0
+    double maxViscousNumber = 0.125;  // dt <= maxViscousNumber h^2 / (nu + nu^T_max), and for nu^d
+    double maxForceNumber = 0.25;   // dt <= maxForceNumber sqrt(h / |a|_max)
+};
+
+struct FlowSettings
+{
+    SphSchemes schemes;
+    TransportProperties transport;
+    vector gravity = vector::Zero();
+    Tank tank;
+    MotionProperties motion;
+    TimeStepControls timeStep;
+};
+
+// Why a run had to stop.
+struct FlowFailure : public std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+template<int D>
+class FlowSolver
+{
+public:
+    using Vec = Eigen::Matrix<double, D, 1>;
+    using Mat = Eigen::Matrix<double, D, D>;
+
+    struct State
+    {
+        std::vector<Vec> x, u;
+        std::vector<double> rho;
+    };
+
+    struct Derivative
+    {
+        std::vector<Vec> dx, du;
+        std::vector<double> drho;
+    };
+
+    // Stage results beyond the derivative: channel powers and the maxima the time step needs.
+    struct StageInfo
+    {
+        ChannelArray power{};
+        double maxAcceleration = 0, maxNuT = 0, maxNuDelta = 0;
+    };
+
+    FlowSolver(const FlowSettings& settings, const ParticleSet& fluid);
+
+    const FlowSettings& settings() const { return settings_; }
+    std::size_t size() const { return m_.size(); }
+    const State& state() const { return state_; }
+    State& state() { return state_; }
+    const std::vector<double>& mass() const { return m_; }
+
+    // The right-hand side at time t (public for tests).
+    void evaluate(const State& s, double t, Derivative& out, StageInfo& info);
+
+    // The time-step limit from a stage's information (acoustic, viscous, body-force).
+    double stableDeltaT(const StageInfo& info) const;
+
+    // One RK4 step from time t, with dt = min(stable limit, dtMax); returns the dt taken. Throws
+    // FlowFailure (the state left untouched) on NaN/Inf or a particle leaving the domain.
+    double step(double t, double dtMax);
+
+    // Energies of the current state: kinetic, potential (gravity), compressible.
+    struct Energies
+    {
+        double EK = 0, EP = 0, EC = 0;
+    };
+    Energies energies(const State& s) const;
+    Energies energies() const { return energies(state_); }
+
+    // Works integrated with the RK4 weights since the start, per channel; settable for restarts.
+    ChannelArray& works() { return works_; }
+    const ChannelArray& works() const { return works_; }
+    // The powers of the last step's first stage (instantaneous, at the step's start time).
+    const ChannelArray& lastPowers() const { return lastPowers_; }
+
+    // Current fields as a particle set: positions, U, rho, p, m, id.
+    ParticleSet toParticleSet(const std::string& name = "fluid") const;
+
+    // Diagnostics of the current state.
+    struct Diagnostics
+    {
+        double pMin = 0, pMax = 0, UMax = 0;
+        long freeSurfaceCount = -1;  // -1 when detection is off
+    };
+    Diagnostics diagnostics() const;
+
+    // Free-surface flags of the last evaluation (surface, band, interior); empty when detection is off.
+    const std::vector<SurfaceFlag>& surfaceFlags() const { return flag_; }
+    const std::vector<double>& lambda() const { return lambda_; }
+    const std::vector<Vec>& shiftingVelocity() const { return du_; }
+    const std::vector<Vec>& densityGradient() const { return gradRho_; }
+    std::size_t neighbourPairs() const { return nbrIndex_.size(); }
+
+    // The tank walls' offset and velocity at time t (zero in the tank frame).
+    Vec wallOffset(double t) const;
+    Vec wallVelocity(double t) const;
+    Vec bodyForce(double t) const;  // per unit mass, on the fluid, in the frame of the case
+
+private:
+    FlowSettings settings_;
+    Kernel kernel_;
+    double h_, support_, support2_;
+    std::vector<double> m_;
+    std::vector<label> id_;
+    State state_;
+    ChannelArray works_{};
+    ChannelArray lastPowers_{};
+
+    // Per-evaluation work arrays, kept between calls to avoid reallocation.
+    std::vector<double> p_, V_;
+    // Sources: [0, N) the fluid, then periodic images, then ghosts.
+    std::vector<Vec> xs_, us_, uvs_, dus_, gradRhos_;
+    std::vector<double> rhos_, ps_, Vs_, nuTs_, nuDs_;
+    std::vector<int> parent_;
+    std::vector<std::uint8_t> reflect_;  // bit a: mirrored across a wall normal to axis a
+    std::size_t nImagesEnd_ = 0;         // sources before this index are fluid or images
+    // Neighbour lists (CSR over the fluid targets).
+    std::vector<std::size_t> nbrStart_;
+    std::vector<int> nbrIndex_;
+    std::vector<int> cellStart_, cellSources_;
+    // Renormalisation-pass results.
+    std::vector<Mat> L_;
+    std::vector<double> lambda_, nuT_, nuD_;
+    std::vector<Vec> gradRho_, normal_, du_;
+    std::vector<SurfaceFlag> flag_;
+    // RK4 scratch.
+    State stageState_;
+    Derivative k_[4];
+
+    void buildSources(const State& s, double t);
+    void buildNeighbourLists();
+    void renormalisationPass(const State& s);
+    void freeSurfacePass(const State& s);
+    void updateSourceAuxiliaries(double t);
+    void forcePass(const State& s, double t, Derivative& out, StageInfo& info);
+    void checkState(const State& s, double t) const;
+    void wrapPeriodic(State& s) const;
+};
+
+extern template class FlowSolver<2>;
+extern template class FlowSolver<3>;
+
+} // namespace sph

@@ -1,0 +1,45 @@
+// sloshSPH: free-surface detection (sphSchemes/freeSurface), Marrone et al. 2010 (JCP 229).
+//
+//   none
+//   marrone  lambda_i = min eigenvalue of sum_j x_ji (x) gradW_ij V_j (its symmetric part):
+//            lambda <= 0.2 surface, > 0.75 interior, between: the scan ("umbrella") test with the
+//            normal n_i = -nu/|nu|, nu = L_i sum_j gradW_ij V_j, T = x_i + s n_i, s = scanRadius h:
+//            i is interior if some neighbour j has |x_ji| >= sqrt2 s and |x_j - T| < s, or
+//            |x_ji| < sqrt2 s and |n.(x_j - T)| + |t.(x_j - T)| < s, with t the tangential part (in 3D
+//            the norm of the tangential projection: the cone that generalises the 2D test).
+//            The band: particles within 2h of a surface particle.
+#pragma once
+
+#include "dictionary.H"
+
+namespace sph
+{
+
+struct FreeSurfaceDetection
+{
+    enum class Type { none, marrone };
+    Type type = Type::none;
+    double lambdaSurface = 0.2;
+    double lambdaInterior = 0.75;
+    double scanRadius = 1.0;  // in units of h
+
+    bool enabled() const { return type != Type::none; }
+
+    static FreeSurfaceDetection read(const Dictionary& d)
+    {
+        FreeSurfaceDetection t;
+        t.type = d.getWordFrom("type", {"none", "marrone"}) == "none" ? Type::none : Type::marrone;
+        if (t.enabled())
+        {
+            t.lambdaSurface = d.getScalarOr("lambdaSurface", 0.2);
+            t.lambdaInterior = d.getScalarOr("lambdaInterior", 0.75);
+            t.scanRadius = d.getScalarOr("scanRadius", 1.0);
+        }
+        return t;
+    }
+};
+
+// Per-particle free-surface state.
+enum class SurfaceFlag : unsigned char { interior = 0, band = 1, surface = 2 };
+
+} // namespace sph

@@ -1,0 +1,58 @@
+// sloshSPH: the particle shifting technique (sphSchemes/particleShifting).
+//
+//   none
+//   deltaPlus  du_i = - Ma l c0 sum_j [1 + R (W_ij/W(dx))^n] gradW_ij V_j,  Ma c0 = Uref  (Sun et al. 2017,
+//              2019 as a velocity; the SLOWD slides' law, with l = 2h), |du| <= maxShift Uref,
+//              and near the free surface (Marrone et al. 2010 detection): du = 0 where lambda < 0.4,
+//              projected on the tangent plane (I - n n) where 0.4 <= lambda <= 0.75 or in the band
+//              within 2h of a surface particle, full elsewhere (physics.md 2.3). R = 0.2, n = 4.
+//
+// Uref is the case's reference velocity (no default: it depends on the flow).
+#pragma once
+
+#include "dictionary.H"
+
+#include <cmath>
+
+namespace sph
+{
+
+struct ParticleShiftingTerm
+{
+    enum class Type { none, deltaPlus };
+    Type type = Type::none;
+    double R = 0.2;
+    double n = 4;
+    double Uref = 0;
+    double maxShift = 0.5;   // |du| <= maxShift Uref
+    double l = 0;            // length scale
+    double WdxInverse = 0;   // 1/W(dx), set by the solver with its kernel
+    double lambdaZero = 0.4;     // below: no shift
+    double lambdaInterior = 0.75;  // above (and outside the band): full shift
+
+    bool enabled() const { return type != Type::none; }
+
+    static ParticleShiftingTerm read(const Dictionary& d, double lengthScale)
+    {
+        ParticleShiftingTerm t;
+        t.type = d.getWordFrom("type", {"none", "deltaPlus"}) == "none" ? Type::none : Type::deltaPlus;
+        if (t.enabled())
+        {
+            t.R = d.getScalarOr("R", 0.2);
+            t.n = d.getScalarOr("n", 4.0);
+            t.Uref = d.getScalar("Uref");
+            if (!(t.Uref > 0)) throw IOError(d.file(), d.entry("Uref").line, "Uref", "expected a positive reference velocity");
+            t.maxShift = d.getScalarOr("maxShift", 0.5);
+            t.lambdaZero = d.getScalarOr("lambdaZero", 0.4);
+            t.lambdaInterior = d.getScalarOr("lambdaInterior", 0.75);
+        }
+        t.l = lengthScale;
+        return t;
+    }
+
+    // The weight [1 + R (W/W(dx))^n] of one pair.
+    double weight(double W) const { return 1 + R * std::pow(W * WdxInverse, n); }
+    double prefactor() const { return -Uref * l; }
+};
+
+} // namespace sph

@@ -1,0 +1,90 @@
+#include "sphSchemes.H"
+
+#include <sstream>
+
+namespace sph
+{
+
+SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, double nu, double c0)
+{
+    SphSchemes s;
+    try
+    {
+        s.kernel = Kernel::kindFromName(d.getWord("kernel"));
+    }
+    catch (const std::invalid_argument& e)
+    {
+        throw IOError(d.file(), d.entry("kernel").line, "kernel", e.what());
+    }
+    s.hByDx = d.getScalarOr("hByDx", 2.0);
+    if (!(s.hByDx >= 1)) throw IOError(d.file(), d.entry("hByDx").line, "hByDx", "expected h/dx >= 1");
+    s.lengthScaleByH = d.getScalarOr("lengthScale", 2.0);
+    if (!(s.lengthScaleByH > 0)) throw IOError(d.file(), d.entry("lengthScale").line, "lengthScale", "expected a positive l/h");
+    s.h = s.hByDx * dx;
+    const double l = s.lengthScaleByH * s.h;
+
+    s.continuity = ContinuityTerm::read(d.subDict("continuity"));
+    s.pressureGradient = PressureGradientTerm::read(d.subDict("pressureGradient"));
+    s.viscosity = ViscosityTerm::read(d.subDict("viscosity"), nu, s.h, c0, dimension);
+    s.turbulence = TurbulenceTerm::read(d.subDict("turbulence"), l);
+    s.densityDiffusion = DensityDiffusionTerm::read(d.subDict("densityDiffusion"), s.h, c0, l);
+    s.particleShifting = ParticleShiftingTerm::read(d.subDict("particleShifting"), l);
+    s.freeSurface = FreeSurfaceDetection::read(d.subDict("freeSurface"));
+    const Dictionary& walls = d.subDict("walls");
+    s.walls.type = walls.getWordFrom("type", {"freeSlip", "noSlip"}) == "freeSlip" ? WallCondition::Type::freeSlip
+                                                                                  : WallCondition::Type::noSlip;
+    d.found("scheme");  // the preset's name, informative
+    d.checkUnknownKeywords();
+
+    // Combinations that have no meaning.
+    if (s.continuity.ale() && !s.particleShifting.enabled())
+    {
+        const Dictionary& c = d.subDict("continuity");
+        throw IOError(c.file(), c.entry("type").line, "type",
+                      "quasiLagrangian continuity needs particleShifting (its ALE terms are the shifting's corrections)");
+    }
+    if (s.pressureGradient.tensileControl() && !s.freeSurface.enabled())
+    {
+        const Dictionary& p = d.subDict("pressureGradient");
+        throw IOError(p.file(), p.entry("type").line, "type",
+                      "tensileControl needs freeSurface marrone: the control is switched off at the free surface");
+    }
+    return s;
+}
+
+SphSchemes SphSchemes::read(const std::filesystem::path& caseDir, double dx, int dimension, double nu, double c0)
+{
+    const auto file = caseDir / "system/sphSchemes";
+    if (!std::filesystem::exists(file)) throw IOError(file.string(), 0, "", "file not found");
+    return read(Dictionary::read(file), dx, dimension, nu, c0);
+}
+
+std::string SphSchemes::summary() const
+{
+    std::ostringstream os;
+    auto onOff = [](bool b) { return b ? "" : " (off)"; };
+    os << "    kernel            " << (kernel == Kernel::Kind::wendlandC2 ? "wendlandC2" : "cubicSpline") << ", h = "
+       << h << " (h/dx = " << hByDx << "), l = " << lengthScaleByH << " h\n"
+       << "    continuity        " << (continuity.ale() ? "quasiLagrangian (ALE terms)" : "lagrangian") << "\n"
+       << "    pressureGradient  " << (pressureGradient.tensileControl() ? "tensileControl" : "plain") << "\n"
+       << "    viscosity         "
+       << (viscosity.type == ViscosityTerm::Type::none ? "none"
+           : viscosity.type == ViscosityTerm::Type::laminar ? "laminar" : "artificial")
+       << ", nu_eff = " << viscosity.nuEff << onOff(viscosity.enabled()) << "\n"
+       << "    turbulence        " << (turbulence.enabled() ? "smagorinsky, Cs = " + std::to_string(turbulence.Cs) : "none") << "\n"
+       << "    densityDiffusion  ";
+    switch (densityDiffusion.type)
+    {
+    case DensityDiffusionTerm::Type::none: os << "none"; break;
+    case DensityDiffusionTerm::Type::molteniColagrossi: os << "molteniColagrossi, delta = " << densityDiffusion.delta; break;
+    case DensityDiffusionTerm::Type::antuono: os << "antuono, delta = " << densityDiffusion.delta; break;
+    case DensityDiffusionTerm::Type::deltaLES: os << "deltaLES, Cdelta = " << densityDiffusion.Cdelta; break;
+    }
+    os << "\n    particleShifting  "
+       << (particleShifting.enabled() ? "deltaPlus, Uref = " + std::to_string(particleShifting.Uref) : std::string("none")) << "\n"
+       << "    freeSurface       " << (freeSurface.enabled() ? "marrone" : "none") << "\n"
+       << "    walls             " << (walls.type == WallCondition::Type::freeSlip ? "freeSlip" : "noSlip") << " mirror ghosts\n";
+    return os.str();
+}
+
+} // namespace sph

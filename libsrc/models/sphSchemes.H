@@ -1,0 +1,70 @@
+// sloshSPH: system/sphSchemes, the kernel and every term of the model, each its own sub-dictionary
+// with a `type`. Presets for the four named schemes are in etc/caseDicts/sphSchemes/ and a case
+// #includeEtc's one and overrides what it needs.
+//
+//   kernel wendlandC2;  hByDx 2;  lengthScale 2;    // l = lengthScale h, the same l in nu^T, nu^d, shifting
+//   continuity { type lagrangian; }                 // lagrangian | quasiLagrangian
+//   pressureGradient { type plain; }                // plain | tensileControl
+//   viscosity { type laminar; }                     // none | laminar | artificial (alpha)
+//   turbulence { type none; }                       // none | smagorinsky (Cs)
+//   densityDiffusion { type antuono; delta 0.1; }   // none | molteniColagrossi | antuono | deltaLES (Cdelta)
+//   particleShifting { type none; }                 // none | deltaPlus (Uref, R, n, maxShift)
+//   freeSurface { type none; }                      // none | marrone
+//   walls { type freeSlip; }                        // freeSlip | noSlip (mirror ghosts)
+#pragma once
+
+#include "continuityTerm.H"
+#include "densityDiffusionTerm.H"
+#include "freeSurfaceDetection.H"
+#include "kernel.H"
+#include "particleShiftingTerm.H"
+#include "pressureGradientTerm.H"
+#include "turbulenceTerm.H"
+#include "viscosityTerm.H"
+
+#include <filesystem>
+#include <string>
+
+namespace sph
+{
+
+struct WallCondition
+{
+    enum class Type { freeSlip, noSlip };
+    Type type = Type::freeSlip;
+};
+
+struct SphSchemes
+{
+    Kernel::Kind kernel = Kernel::Kind::wendlandC2;
+    double hByDx = 2;
+    double lengthScaleByH = 2;
+    double h = 0;  // hByDx dx
+    ContinuityTerm continuity;
+    PressureGradientTerm pressureGradient;
+    ViscosityTerm viscosity;
+    TurbulenceTerm turbulence;
+    DensityDiffusionTerm densityDiffusion;
+    ParticleShiftingTerm particleShifting;
+    FreeSurfaceDetection freeSurface;
+    WallCondition walls;
+
+    // What the right-hand side must compute besides the force loop.
+    bool needsRenormalisation() const
+    {
+        return densityDiffusion.needsDensityGradient() || needsVelocityGradient() || freeSurface.enabled();
+    }
+    bool needsVelocityGradient() const
+    {
+        return turbulence.enabled() || densityDiffusion.type == DensityDiffusionTerm::Type::deltaLES;
+    }
+
+    // Reads and checks the dictionary (unknown keywords are errors); nu and c0 from transportProperties.
+    static SphSchemes read(const Dictionary& dict, double dx, int dimension, double nu, double c0);
+    static SphSchemes read(const std::filesystem::path& caseDir, double dx, int dimension, double nu, double c0);
+
+    // One line per term, for the log ("the solver composes the terms a case asks for").
+    std::string summary() const;
+};
+
+} // namespace sph

@@ -1,0 +1,42 @@
+// sloshSPH: the turbulence closure (sphSchemes/turbulence).
+//
+//   none
+//   smagorinsky  nu^T_i = (C_S l)^2 ||D_i||, ||D|| = sqrt(2 D:D) with the renormalised velocity gradient;
+//                momentum (rho0/rho_i) K sum_j alpha_ij pi_ij gradW V_j with alpha_ij the harmonic mean
+//                2 nu^T_i nu^T_j/(nu^T_i + nu^T_j)  (delta-LES-SPH, Di Mascio et al. 2017, Antuono et al.
+//                2021; C_S = 0.12 and l = 2h as physics.md's decisions). Channel WVturb.
+#pragma once
+
+#include "dictionary.H"
+
+namespace sph
+{
+
+struct TurbulenceTerm
+{
+    enum class Type { none, smagorinsky };
+    Type type = Type::none;
+    double Cs = 0.12;
+    double l = 0;  // length scale, set from sphSchemes' lengthScale (times h)
+
+    bool enabled() const { return type == Type::smagorinsky; }
+
+    static TurbulenceTerm read(const Dictionary& d, double lengthScale)
+    {
+        TurbulenceTerm t;
+        t.type = d.getWordFrom("type", {"none", "smagorinsky"}) == "none" ? Type::none : Type::smagorinsky;
+        if (t.enabled())
+        {
+            t.Cs = d.getScalarOr("Cs", 0.12);
+            if (t.Cs < 0) throw IOError(d.file(), d.entry("Cs").line, "Cs", "expected a non-negative constant");
+        }
+        t.l = lengthScale;
+        return t;
+    }
+
+    double nuT(double normD) const { return Cs * Cs * l * l * normD; }
+
+    static double harmonicMean(double a, double b) { return a + b > 0 ? 2 * a * b / (a + b) : 0.0; }
+};
+
+} // namespace sph
