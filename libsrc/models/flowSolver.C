@@ -706,7 +706,11 @@ double FlowSolver<D>::step(double t, double dtMax)
     const std::size_t N = size();
     StageInfo info[4];
     evaluate(state_, t, k_[0], info[0]);
-    const double dt = std::min(stableDeltaT(info[0]), dtMax);
+    // A limit within a millionth of dtMax takes dtMax itself, so write and end times are hit exactly
+    // instead of leaving a sliver of a step.
+    const double stable = stableDeltaT(info[0]);
+    lastStableDeltaT_ = stable;
+    const double dt = stable * (1 + 1e-6) >= dtMax ? dtMax : stable;
 
     auto combine = [&](const Derivative& k, double a) {
         stageState_.x.resize(N);

@@ -79,6 +79,7 @@ public:
     FlowSolver(const FlowSettings& settings, const ParticleSet& fluid);
 
     const FlowSettings& settings() const { return settings_; }
+    void setTimeStepControls(const TimeStepControls& c) { settings_.timeStep = c; }
     std::size_t size() const { return m_.size(); }
     const State& state() const { return state_; }
     State& state() { return state_; }
@@ -90,7 +91,8 @@ public:
     // The time-step limit from a stage's information (acoustic, viscous, body-force).
     double stableDeltaT(const StageInfo& info) const;
 
-    // One RK4 step from time t, with dt = min(stable limit, dtMax); returns the dt taken. Throws
+    // One RK4 step from time t, with dt = min(stable limit, dtMax) (dtMax when the limit exceeds it by
+    // less than a millionth); returns the dt taken. Throws
     // FlowFailure (the state left untouched) on NaN/Inf or a particle leaving the domain.
     double step(double t, double dtMax);
 
@@ -107,6 +109,8 @@ public:
     const ChannelArray& works() const { return works_; }
     // The powers of the last step's first stage (instantaneous, at the step's start time).
     const ChannelArray& lastPowers() const { return lastPowers_; }
+    // The stability limit of the last step (before clipping to write or end times).
+    double lastStableDeltaT() const { return lastStableDeltaT_; }
 
     // Current fields as a particle set: positions, U, rho, p, m, id.
     ParticleSet toParticleSet(const std::string& name = "fluid") const;
@@ -126,6 +130,15 @@ public:
     const std::vector<Vec>& densityGradient() const { return gradRho_; }
     std::size_t neighbourPairs() const { return nbrIndex_.size(); }
 
+    // The source particles of the last evaluation: [0, N) the fluid, [N, firstGhost()) periodic
+    // images, then the walls' mirror ghosts; parent = the fluid particle each copies.
+    const std::vector<Vec>& sourcePositions() const { return xs_; }
+    const std::vector<Vec>& sourceVelocities() const { return us_; }        // continuity, pressure
+    const std::vector<Vec>& sourceViscousVelocities() const { return uvs_; } // viscous term
+    const std::vector<double>& sourcePressures() const { return ps_; }
+    const std::vector<int>& sourceParents() const { return parent_; }
+    std::size_t firstGhost() const { return nImagesEnd_; }
+
     // The tank walls' offset and velocity at time t (zero in the tank frame).
     Vec wallOffset(double t) const;
     Vec wallVelocity(double t) const;
@@ -140,6 +153,7 @@ private:
     State state_;
     ChannelArray works_{};
     ChannelArray lastPowers_{};
+    double lastStableDeltaT_ = 0;
 
     // Per-evaluation work arrays, kept between calls to avoid reallocation.
     std::vector<double> p_, V_;

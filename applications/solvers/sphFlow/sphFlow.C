@@ -1,0 +1,337 @@
+// sphFlow: weakly-compressible SPH for violent sloshing, from standard SPH to delta-LES-SPH in ALE form
+// with particle shifting. Reads constant/{tank,transportProperties,g,motionProperties},
+// system/{controlDict,sphSchemes} and the start time folder; writes time folders and the function
+// objects' output.
+#include "application.H"
+#include "caseProperties.H"
+#include "controlDict.H"
+#include "energyFunctionObject.H"
+#include "flowSolver.H"
+#include "sphSchemes.H"
+#include "tankMotion.H"
+#include "timeFolders.H"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+namespace
+{
+
+struct StartPoint
+{
+    double time = 0;
+    std::string name;
+    long index = 0;
+    ParticleSet fluid;
+    ChannelArray works{};
+    EnergyState E0;
+    bool hasEnergyReference = false;
+};
+
+StartPoint readStart(const fs::path& caseDir, const ControlDict& control)
+{
+    const auto times = listTimes(caseDir);
+    if (times.empty()) throw IOError(caseDir.string(), 0, "", "no time folder to start from (run blockParticles first)");
+    TimeDir chosen = times.front();
+    if (control.startFrom == ControlDict::StartFrom::latestTime) chosen = times.back();
+    else if (control.startFrom == ControlDict::StartFrom::startTime)
+    {
+        const auto sel = selectTimes(times, std::to_string(control.startTime), false, false);
+        if (sel.empty())
+        {
+            throw IOError(control.file.string(), 0, "startTime",
+                          "no time folder for startTime " + std::to_string(control.startTime));
+        }
+        chosen = sel.front();
+    }
+    StartPoint s;
+    s.name = chosen.name;
+    s.time = chosen.value;
+    const auto sets = readTimeFolder(caseDir, chosen.name);
+    bool found = false;
+    for (const auto& set : sets)
+        if (set.name() == "fluid") { s.fluid = set; found = true; }
+    if (!found) throw IOError((caseDir / chosen.name).string(), 0, "", "no particle set 'fluid' in the start time folder");
+    for (const char* f : {"U", "rho", "m"})
+        if (!s.fluid.hasScalar(f) && !s.fluid.hasVector(f))
+            throw IOError((caseDir / chosen.name / "fluid").string(), 0, f, "missing field");
+    const fs::path uniform = caseDir / chosen.name / "uniform" / "time";
+    if (fs::exists(uniform))
+    {
+        const Dictionary u = Dictionary::read(uniform);
+        s.time = u.getScalarOr("value", s.time);  // the exact time, not its rounded folder name
+        s.index = u.getLabelOr("index", 0);
+        u.found("name");
+        u.found("deltaT");
+        u.found("deltaT0");
+        if (u.found("energy"))
+        {
+            const Dictionary& e = u.subDict("energy");
+            for (int c = 0; c < nChannels; ++c) s.works[c] = e.getScalar(channelNames()[c]);
+            s.E0.EK = e.getScalar("EK0");
+            s.E0.EP = e.getScalar("EP0");
+            s.E0.EC = e.getScalar("EC0");
+            s.hasEnergyReference = true;
+        }
+        u.checkUnknownKeywords();
+    }
+    return s;
+}
+
+template<int D>
+class Run
+{
+public:
+    Run(const fs::path& caseDir, const Tank& tank) : caseDir_(caseDir)
+    {
+        control_ = ControlDict::read(caseDir);
+        FlowSettings settings;
+        settings.tank = tank;
+        settings.transport = readTransportProperties(caseDir);
+        settings.gravity = readGravity(caseDir);
+        settings.motion = readMotionProperties(caseDir, settings.gravity);
+        settings.schemes = SphSchemes::read(caseDir, tank.dx, D, settings.transport.nu, settings.transport.c0);
+        settings.timeStep = timeStepControls();
+        start_ = readStart(caseDir, control_);
+        solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);
+        solver_->works() = start_.works;
+
+        std::cout << "Dimension " << D << ", " << solver_->size() << " particles, rho0 = " << settings.transport.rho0
+                  << ", nu = " << settings.transport.nu << ", c0 = " << settings.transport.c0 << "\n"
+                  << "Frame " << (settings.motion.frame == Frame::tank ? "tank" : "inertial") << "\n"
+                  << "Terms:\n" << settings.schemes.summary()
+                  << "Starting from time " << start_.name << " (step " << start_.index << ")\n\n";
+
+        createFunctionObjects();
+    }
+
+    int run()
+    {
+        const auto wallStart = std::chrono::steady_clock::now();
+        double t = start_.time;
+        long index = start_.index;
+        const double tStart = t;
+        double firstDt = -1, lastDt = 0;
+        double lastWritten = t;
+        std::string lastName = start_.name;
+        const double eps = 1e-12;  // relative tolerance for "at the write time"
+
+        auto writeNow = [&](double time) {
+            TimeFormat& tf = control_.timeFormat;
+            const std::string name = distinctTimeName(time, lastWritten, tf);
+            writeTime(time, name, index, lastDt);
+            lastWritten = time;
+            lastName = name;
+        };
+
+        try
+        {
+            while (true)
+            {
+                if (control_.reReadIfModified()) solver_->setTimeStepControls(timeStepControls());
+                if (control_.stopAt == ControlDict::StopAt::writeNow)
+                {
+                    std::cout << "stopAt writeNow: writing time " << t << " and stopping\n";
+                    writeNow(t);
+                    break;
+                }
+                if (control_.stopAt == ControlDict::StopAt::noWriteNow)
+                {
+                    std::cout << "stopAt noWriteNow: stopping at time " << t << " without writing\n";
+                    break;
+                }
+                if (t >= control_.endTime * (1 - eps) - eps) break;
+
+                double dtMax = std::min(control_.maxDeltaT, control_.endTime - t);
+                if (index == 0) dtMax = std::min(dtMax, control_.deltaT);
+                double nextWrite = HUGE_VAL;
+                if (control_.writeControl != ControlDict::WriteControl::timeStep)
+                {
+                    nextWrite = (std::floor(t / control_.writeInterval * (1 + eps) + eps) + 1) * control_.writeInterval;
+                    if (control_.writeControl == ControlDict::WriteControl::adjustableRunTime)
+                        dtMax = std::min(dtMax, nextWrite - t);
+                }
+                const EnergyState E = energyState();
+                const ChannelArray W = solver_->works();
+                double dt;
+                try
+                {
+                    dt = solver_->step(t, dtMax);
+                }
+                catch (const FlowFailure& f)
+                {
+                    fail(t, index, lastDt, f.what());
+                    return 1;
+                }
+                if (energy_) energy_->write(t, E, W, solver_->lastPowers());
+                // The collapse check uses the stability limit: a step clipped to a write time may be short.
+                const double stable = solver_->lastStableDeltaT();
+                if (firstDt < 0) firstDt = stable;
+                lastDt = dt;
+                if (stable < control_.minDeltaTFraction * firstDt)
+                {
+                    std::ostringstream os;
+                    os << "the stable time step collapsed to " << stable << ", below " << control_.minDeltaTFraction
+                       << " of the first step " << firstDt;
+                    t += dt;
+                    ++index;
+                    fail(t, index, dt, os.str());
+                    return 1;
+                }
+                // Land exactly on the write and end times when the step was clipped to them.
+                const double tNew = t + dt;
+                if (dt == nextWrite - t) t = nextWrite;
+                else if (dt == control_.endTime - t) t = control_.endTime;
+                else t = tNew;
+                ++index;
+
+                bool write = false;
+                if (control_.writeControl == ControlDict::WriteControl::timeStep)
+                    write = index % static_cast<long>(control_.writeInterval) == 0;
+                else
+                    write = t >= nextWrite * (1 - eps) - eps;
+                const bool end = t >= control_.endTime * (1 - eps) - eps;
+                if (control_.stopAt == ControlDict::StopAt::nextWrite && write) { writeNow(t); break; }
+                if (write || end) writeNow(t);
+
+                if (index % control_.logInterval == 0 || write || end)
+                {
+                    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+                    const double done = (t - tStart) / std::max(control_.endTime - tStart, 1e-300);
+                    std::cout << "Time = " << std::setprecision(8) << t << "  step " << index << "  deltaT = "
+                              << std::setprecision(4) << dt << "  particles " << solver_->size() << "  clock "
+                              << std::setprecision(4) << elapsed << " s  left ~ "
+                              << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s\n";
+                }
+            }
+            writeFinalEnergyRow(t);
+        }
+        catch (const FlowFailure& f)
+        {
+            fail(t, index, lastDt, f.what());
+            return 1;
+        }
+        if (energy_) energy_->flush();
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
+                  << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
+                  << omp_get_max_threads() << " threads)\n";
+        return 0;
+    }
+
+private:
+    fs::path caseDir_;
+    ControlDict control_;
+    StartPoint start_;
+    std::unique_ptr<FlowSolver<D>> solver_;
+    std::unique_ptr<EnergyFunctionObject> energy_;
+
+    TimeStepControls timeStepControls() const
+    {
+        return TimeStepControls{control_.maxCFL, control_.maxViscousNumber, control_.maxForceNumber};
+    }
+
+    EnergyState energyState() const
+    {
+        const auto e = solver_->energies();
+        return EnergyState{e.EK, e.EP, e.EC};
+    }
+
+    void createFunctionObjects()
+    {
+        const Dictionary& fos = control_.functions;
+        for (const std::string& name : fos.keys())
+        {
+            const Dictionary& d = fos.subDict(name);
+            const std::string type = d.getWordFrom("type", {"energy"});
+            if (type == "energy")
+            {
+                energy_ = std::make_unique<EnergyFunctionObject>(name, d, caseDir_, start_.name, control_.writeOptions.precision);
+                energy_->setReference(start_.hasEnergyReference ? start_.E0 : energyState());
+                std::cout << "Function object " << name << ": writing " << energy_->file().string() << "\n";
+            }
+        }
+        fos.checkUnknownKeywords();
+    }
+
+    // The last row, at the end time, with the powers of one more evaluation of the right-hand side.
+    void writeFinalEnergyRow(double t)
+    {
+        if (!energy_) return;
+        typename FlowSolver<D>::Derivative k;
+        typename FlowSolver<D>::StageInfo info;
+        solver_->evaluate(solver_->state(), t, k, info);
+        energy_->write(t, energyState(), solver_->works(), info.power, true);
+        energy_->flush();
+    }
+
+    void writeTime(double t, const std::string& name, long index, double dt)
+    {
+        const ParticleSet fluid = solver_->toParticleSet("fluid");
+        Dictionary u;
+        u.set("value", t);
+        u.set("name", "\"" + name + "\"");
+        u.set("index", index);
+        u.set("deltaT", std::max(dt, 0.0));
+        u.set("deltaT0", std::max(dt, 0.0));
+        if (energy_)
+        {
+            Dictionary& e = u.setDict("energy");
+            for (int c = 0; c < nChannels; ++c) e.set(channelNames()[c], solver_->works()[c]);
+            e.set("EK0", energy_->reference().EK);
+            e.set("EP0", energy_->reference().EP);
+            e.set("EC0", energy_->reference().EC);
+        }
+        writeTimeFolder(caseDir_, name, {&fluid}, u, control_.writeOptions);
+        purgeTimeFolders(caseDir_, control_.purgeWrite);
+        if (energy_) energy_->flush();
+        const auto d = solver_->diagnostics();
+        std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
+        if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
+        std::cout << "\n";
+    }
+
+    // The last good state is written as a time folder before the run stops.
+    void fail(double t, long index, double dt, const std::string& why)
+    {
+        std::cerr << "\n--> sloshSPH FATAL ERROR: the run cannot go on at time " << std::setprecision(10) << t
+                  << " (step " << index << "):\n    " << why << "\n";
+        try
+        {
+            TimeFormat tf = control_.timeFormat;
+            tf.precision = std::max(tf.precision, 10);
+            const std::string name = timeName(t, tf);
+            writeTime(t, name, index, dt);
+            std::cerr << "    the last good state is in time folder " << name << "\n";
+        }
+        catch (const std::exception& e)
+        {
+            std::cerr << "    and the last good state could not be written: " << e.what() << "\n";
+        }
+        if (energy_) energy_->flush();
+    }
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    return runMain([&] {
+        Application app("sphFlow", "Weakly-compressible SPH solver for violent sloshing (standard SPH to delta-LES-SPH ALE).");
+        if (!app.parse(argc, argv)) return 0;
+        const Tank tank = readTank(app.casePath());
+        int status = 0;
+        if (tank.dimension == 2) status = Run<2>(app.casePath(), tank).run();
+        else status = Run<3>(app.casePath(), tank).run();
+        if (status != 0) return status;
+        return app.end();
+    });
+}
