@@ -44,6 +44,8 @@ bool Application::parse(int argc, char** argv)
     }
     po::notify(vm_);
     case_ = fs::absolute(vm_["case"].as<std::string>()).lexically_normal();
+    if (case_.has_parent_path() && case_.filename().empty()) case_ = case_.parent_path();  // no trailing '/'
+
     if (!fs::is_directory(case_)) throw std::runtime_error("case directory " + case_.string() + " does not exist");
     printHeader();
     return true;

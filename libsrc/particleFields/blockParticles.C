@@ -166,17 +166,27 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
                 if (a != up) key[static_cast<std::size_t>(c++)] = std::lround((q[a] - tank.min[a]) / dx - 0.5);
             return key;
         };
-        std::map<std::array<long, 2>, double> top;
-        for (const auto& q : x)
+        // Each particle feels the water above it up to the surface of its own run of filled nodes: a
+        // drop held above a pool does not load the pool.
+        std::map<std::array<long, 2>, std::vector<std::pair<double, std::size_t>>> columns;
+        for (std::size_t i = 0; i < N; ++i) columns[columnKey(x[i])].push_back({sign * x[i][up], i});
+        for (auto& [key, members] : columns)
         {
-            const double hgt = sign * q[up] + 0.5 * dx;
-            auto [it, fresh] = top.emplace(columnKey(q), hgt);
-            if (!fresh) it->second = std::max(it->second, hgt);
-        }
-        for (std::size_t i = 0; i < N; ++i)
-        {
-            p[i] = transport.rho0 * gmag * (top[columnKey(x[i])] - sign * x[i][up]);
-            rho[i] = transport.rho0 + p[i] / (transport.c0 * transport.c0);
+            std::sort(members.begin(), members.end());
+            std::size_t runStart = 0;
+            for (std::size_t k = 0; k < members.size(); ++k)
+            {
+                const bool runEnds = k + 1 == members.size() || members[k + 1].first - members[k].first > 1.5 * dx;
+                if (!runEnds) continue;
+                const double surface = members[k].first + 0.5 * dx;
+                for (std::size_t q = runStart; q <= k; ++q)
+                {
+                    const std::size_t i = members[q].second;
+                    p[i] = transport.rho0 * gmag * (surface - members[q].first);
+                    rho[i] = transport.rho0 + p[i] / (transport.c0 * transport.c0);
+                }
+                runStart = k + 1;
+            }
         }
     }
     const double cellVolume = std::pow(dx, dim);

@@ -155,12 +155,15 @@ private:
     std::string file_;
     int line_ = 0;
     std::vector<Entry> entries_;
-    const Dictionary* parent_ = nullptr;  // for $../x macros while parsing
+    const Dictionary* parent_ = nullptr;  // for $../x macros while parsing; null once read
     mutable std::set<std::string> known_;
+    // Entries referred to by a $macro: used, so not unknown, but their contents are not checked.
+    mutable std::set<std::string> macroSources_;
 
     friend class DictionaryParser;
     Entry* findEntry(const std::string& key);
     const Entry* findEntry(const std::string& key) const;
+    const Entry* markAndFind(const std::string& key) const;  // findEntry, recording the key as known
 };
 
 // The FoamFile header written before each file's body.

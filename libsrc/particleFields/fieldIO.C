@@ -3,6 +3,7 @@
 #include "dictionary.H"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <functional>
 #include <cstring>
@@ -131,6 +132,19 @@ public:
         std::memcpy(out, text_.data() + pos_, bytes);
         pos_ += bytes;
     }
+    // Labels are parsed as integers: a double cannot hold every 64-bit id exactly.
+    label readLabel()
+    {
+        skipSpaceAndComments();
+        const char* begin = text_.c_str() + pos_;
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(begin, &end, 10);
+        if (end == begin || errno == ERANGE) fail("expected an integer, found '" + text_.substr(pos_, 12) + "'");
+        if (*end == '.' || *end == 'e' || *end == 'E') fail("expected an integer, found '" + text_.substr(pos_, 12) + "'");
+        pos_ += static_cast<std::size_t>(end - begin);
+        return static_cast<label>(v);
+    }
     double readNumber()
     {
         skipSpaceAndComments();
@@ -253,11 +267,7 @@ void readFieldFile(const fs::path& file, ParticleSet& set)
     }
     else if (className == "labelField")
     {
-        set.labelField(name) = readList<label, 1>(in, binary, [](FieldReader& r) {
-            const double x = r.readNumber();
-            if (x != static_cast<double>(static_cast<label>(x))) r.fail("expected an integer");
-            return static_cast<label>(x);
-        });
+        set.labelField(name) = readList<label, 1>(in, binary, [](FieldReader& r) { return r.readLabel(); });
     }
     else
     {

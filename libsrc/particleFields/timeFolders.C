@@ -55,10 +55,28 @@ bool parseNumber(const std::string& s, double& value)
 }
 } // namespace
 
+// A crash between the two renames of an overwrite leaves only ".<name>.old": put it back, so that
+// every reader (a restart above all) sees the last complete folder of that time.
+void recoverInterruptedOverwrites(const fs::path& caseDir)
+{
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(caseDir, ec))
+    {
+        const std::string n = e.path().filename().string();
+        const std::string suffix = ".old";
+        if (n.size() > suffix.size() + 1 && n[0] == '.' && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+        {
+            const fs::path original = caseDir / n.substr(1, n.size() - 1 - suffix.size());
+            if (!fs::exists(original)) fs::rename(e.path(), original, ec);
+        }
+    }
+}
+
 std::vector<TimeDir> listTimes(const fs::path& caseDir)
 {
     std::vector<TimeDir> times;
     if (!fs::is_directory(caseDir)) return times;
+    recoverInterruptedOverwrites(caseDir);
     for (const auto& e : fs::directory_iterator(caseDir))
     {
         double v;

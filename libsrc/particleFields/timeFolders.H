@@ -39,7 +39,8 @@ struct TimeDir
     std::string name;
 };
 
-// The folders of `caseDir` whose names parse as numbers, sorted by value.
+// The folders of `caseDir` whose names parse as numbers, sorted by value. An overwrite interrupted
+// between its two renames (only ".<name>.old" left) is first put back.
 std::vector<TimeDir> listTimes(const std::filesystem::path& caseDir);
 
 // OpenFOAM's time selection: ranges like ":0.1,0.2,0.3:0.5,1:" (inclusive, either end open);

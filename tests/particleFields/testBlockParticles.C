@@ -1,0 +1,515 @@
+// blockParticles: the dictionary read through the parser, the lattice (counts, spacing, positions),
+// circles and spheres, the wall meniscus, the hydrostatic initial state, and the input errors.
+#include "blockParticles.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+using sph::BlockParticlesSpec;
+using sph::IOError;
+
+namespace
+{
+
+const double pi = std::acos(-1.0);
+const sph::TransportProperties water{1000.0, 1e-6, 20.0};
+const sph::vector gravity(0, -9.81, 0);
+
+BlockParticlesSpec readSpec(const std::string& text)
+{
+    return sph::readBlockParticlesDict(sph::Dictionary::parse(text, "blockParticlesDict"));
+}
+
+// A 2D dictionary: tank 0.1 x 0.1 with walls all round, the given dx, regions and extra entries.
+std::string dict2D(const std::string& dx, const std::string& regions, const std::string& extra = "")
+{
+    return "dimension 2;\n"
+           "dx " + dx + ";\n"
+           "tank\n{\n    min (0 0 0);\n    max (0.1 0.1 0);\n"
+           "    boundary { xMin wall; xMax wall; yMin wall; yMax wall; }\n}\n"
+           "regions\n{\n" + regions + "\n}\n" + extra;
+}
+
+// The line of the first occurrence of `what` in `text` (1-based), for checking error positions.
+int lineOf(const std::string& text, const std::string& what)
+{
+    const auto at = text.find(what);
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// Runs f, which must throw IOError; returns it.
+template<class F>
+IOError expectIOError(F f)
+{
+    try
+    {
+        f();
+    }
+    catch (const IOError& e)
+    {
+        return e;
+    }
+    catch (const std::exception& e)
+    {
+        ADD_FAILURE() << "expected sph::IOError, got: " << e.what();
+        return IOError("", 0, "", "");
+    }
+    ADD_FAILURE() << "expected sph::IOError, nothing was thrown";
+    return IOError("", 0, "", "");
+}
+
+bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+// True when x lies on the lattice min + (i + 1/2) dx in the first `dim` directions. The tolerance is
+// round-off of min + dx (i + 1/2) for i up to a few hundred: far below a spacing.
+bool onLattice(const sph::vector& x, const sph::vector& min, double dx, int dim)
+{
+    for (int a = 0; a < dim; ++a)
+    {
+        const double i = (x[a] - min[a]) / dx - 0.5;
+        if (std::abs(i - std::round(i)) > 1e-9) return false;
+    }
+    return true;
+}
+
+} // namespace
+
+// -- reading the dictionary
+
+TEST(BlockParticles, ReadsTheDictionary)
+{
+    const BlockParticlesSpec s = readSpec(dict2D("0.005",
+        "water { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 0.002; width 0.003; } }\n"
+        "drop { type circle; centre (0.05 0.08 0); radius 0.01; }", "hydrostatic no;\n"));
+    EXPECT_EQ(s.tank.dimension, 2);
+    EXPECT_EQ(s.tank.dx, 0.005);
+    EXPECT_EQ(s.tank.max, sph::vector(0.1, 0.1, 0));
+    EXPECT_EQ(s.tank.side(0, false), sph::BoundaryType::wall);
+    EXPECT_FALSE(s.hydrostatic);
+    ASSERT_EQ(s.regions.size(), 2u);
+    EXPECT_EQ(s.regions[0].name, "water");  // in file order
+    EXPECT_EQ(s.regions[0].shape, sph::FluidRegion::Shape::box);
+    EXPECT_EQ(s.regions[0].max, sph::vector(0.1, 0.05, 0));
+    EXPECT_EQ(s.regions[0].meniscusHeight, 0.002);
+    EXPECT_EQ(s.regions[0].meniscusWidth, 0.003);
+    EXPECT_EQ(s.regions[1].name, "drop");
+    EXPECT_EQ(s.regions[1].shape, sph::FluidRegion::Shape::circle);
+    EXPECT_EQ(s.regions[1].centre, sph::vector(0.05, 0.08, 0));
+    EXPECT_EQ(s.regions[1].radius, 0.01);
+}
+
+TEST(BlockParticles, HydrostaticDefaultsToYes)
+{
+    EXPECT_TRUE(readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }")).hydrostatic);
+}
+
+TEST(BlockParticles, ReadsUnits)
+{
+    // dx 5 [mm] is 0.005 m: the dictionary converts before the tiling check.
+    const BlockParticlesSpec s = readSpec(dict2D("5 [mm]", "water { type box; min (0 0 0); max (0.1 0.05 0); }"));
+    EXPECT_DOUBLE_EQ(s.tank.dx, 0.005);
+}
+
+// -- the lattice
+
+TEST(BlockParticles, Box2DCountSpacingAndPositions)
+{
+    const double dx = 0.005;
+    const BlockParticlesSpec s = readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }", "hydrostatic no;\n"));
+    const auto r = sph::generateParticles(s, water, gravity);
+    const auto& x = r.fluid.positions();
+    ASSERT_EQ(x.size(), 20u * 10u);  // 0.1/dx by 0.05/dx: the half-open box holds whole cells only
+    ASSERT_EQ(r.regionCounts, std::vector<std::size_t>{200});
+    EXPECT_EQ(r.fluid.name(), "fluid");
+
+    double minDistance = HUGE_VAL;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        EXPECT_TRUE(onLattice(x[i], s.tank.min, dx, 2)) << "particle " << i << " at " << x[i].transpose();
+        EXPECT_EQ(x[i][2], 0.0);  // 2D keeps z = 0
+        EXPECT_GT(x[i][0], 0.0);
+        EXPECT_LT(x[i][0], 0.1);
+        EXPECT_GT(x[i][1], 0.0);
+        EXPECT_LT(x[i][1], 0.05);
+        for (std::size_t j = i + 1; j < x.size(); ++j) minDistance = std::min(minDistance, (x[i] - x[j]).norm());
+    }
+    // Spacing exactly dx (up to the round-off of the positions).
+    EXPECT_NEAR(minDistance, dx, 1e-12);
+    // The corner particles sit half a spacing inside the walls.
+    const auto lo = std::min_element(x.begin(), x.end(), [](auto& a, auto& b) { return a.sum() < b.sum(); });
+    const auto hi = std::max_element(x.begin(), x.end(), [](auto& a, auto& b) { return a.sum() < b.sum(); });
+    EXPECT_NEAR((*lo - sph::vector(dx / 2, dx / 2, 0)).norm(), 0, 1e-12);
+    EXPECT_NEAR((*hi - sph::vector(0.1 - dx / 2, 0.05 - dx / 2, 0)).norm(), 0, 1e-12);
+
+    // Fields every set has: zero velocity, rho0 and p = 0 without hydrostatics, ids 0..N-1.
+    const auto& U = r.fluid.vectorField("U");
+    const auto& id = r.fluid.labelField("id");
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        EXPECT_EQ(U[i], sph::vector::Zero());
+        EXPECT_EQ(r.fluid.scalarField("rho")[i], water.rho0);
+        EXPECT_EQ(r.fluid.scalarField("p")[i], 0.0);
+        EXPECT_DOUBLE_EQ(r.fluid.scalarField("m")[i], water.rho0 * dx * dx);
+        EXPECT_EQ(id[i], static_cast<sph::label>(i));
+    }
+    EXPECT_NO_THROW(r.fluid.checkSizes());
+}
+
+TEST(BlockParticles, Box3DCount)
+{
+    const std::string text =
+        "dimension 3;\ndx 0.01;\n"
+        "tank { min (0 0 0); max (0.1 0.08 0.05); boundary { xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.06 0.04 0.03); } }\n";
+    const BlockParticlesSpec s = readSpec(text);
+    const sph::vector g(0, 0, -9.81);  // vertical is z in 3D
+    const auto r = sph::generateParticles(s, water, g);
+    ASSERT_EQ(r.fluid.size(), 6u * 4u * 3u);
+    for (const auto& x : r.fluid.positions())
+    {
+        EXPECT_TRUE(onLattice(x, s.tank.min, 0.01, 3)) << x.transpose();
+        EXPECT_LT(x[2], 0.03);
+    }
+    for (std::size_t i = 0; i < r.fluid.size(); ++i)
+    {
+        // Mass in 3D is rho dx^3, with the hydrostatic rho.
+        EXPECT_DOUBLE_EQ(r.fluid.scalarField("m")[i], r.fluid.scalarField("rho")[i] * 1e-6);
+    }
+}
+
+TEST(BlockParticles, BoxOffsetFromOriginTank)
+{
+    // A tank not at the origin: the lattice starts at its min, not at 0.
+    const std::string text =
+        "dimension 2;\ndx 0.01;\n"
+        "tank { min (-0.2 1 0); max (0 1.1 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { water { type box; min (-0.2 1 0); max (0 1.05 0); } }\nhydrostatic no;\n";
+    const BlockParticlesSpec s = readSpec(text);
+    const auto r = sph::generateParticles(s, water, gravity);
+    ASSERT_EQ(r.fluid.size(), 20u * 5u);
+    for (const auto& x : r.fluid.positions()) EXPECT_TRUE(onLattice(x, sph::vector(-0.2, 1, 0), 0.01, 2)) << x.transpose();
+}
+
+TEST(BlockParticles, CircleAreaWithinLatticeError)
+{
+    const double dx = 0.01, radius = 0.2;
+    const sph::vector centre(0.503, 0.471, 0);  // off the lattice's symmetry points
+    const std::string text =
+        "dimension 2;\ndx 0.01;\n"
+        "tank { min (0 0 0); max (1 1 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { drop { type circle; centre (0.503 0.471 0); radius 0.2; } }\nhydrostatic no;\n";
+    const auto r = sph::generateParticles(readSpec(text), water, gravity);
+    const double area = static_cast<double>(r.fluid.size()) * dx * dx;
+    // Only cells the circle cuts can be counted wrongly, and each by less than its own area; those
+    // cells lie in a band about the perimeter one or two cells wide, and their errors largely
+    // cancel. perimeter * dx bounds the error with room to spare (it is 10% here; the actual error
+    // is far smaller), while a radius off by a spacing or a diameter taken for a radius fails it.
+    EXPECT_NEAR(area, pi * radius * radius, 2 * pi * radius * dx);
+
+    // And exactly the lattice nodes inside the circle are taken.
+    std::size_t expected = 0;
+    for (int i = 0; i < 100; ++i)
+        for (int j = 0; j < 100; ++j)
+        {
+            const sph::vector p(dx * (i + 0.5), dx * (j + 0.5), 0);
+            if ((p - centre).norm() < radius) ++expected;
+        }
+    EXPECT_EQ(r.fluid.size(), expected);
+    for (const auto& x : r.fluid.positions()) EXPECT_LT((x - centre).norm(), radius);
+}
+
+TEST(BlockParticles, SphereVolumeWithinLatticeError)
+{
+    const double dx = 0.01, radius = 0.15;
+    const sph::vector centre(0.2, 0.213, 0.187);
+    const std::string text =
+        "dimension 3;\ndx 0.01;\n"
+        "tank { min (0 0 0); max (0.4 0.4 0.4); boundary { xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall; } }\n"
+        "regions { drop { type sphere; centre (0.2 0.213 0.187); radius 0.15; } }\nhydrostatic no;\n";
+    const auto r = sph::generateParticles(readSpec(text), water, gravity);
+    const double volume = static_cast<double>(r.fluid.size()) * dx * dx * dx;
+    // As for the circle: surface area * dx bounds the lattice error of the cut cells.
+    EXPECT_NEAR(volume, 4.0 / 3.0 * pi * radius * radius * radius, 4 * pi * radius * radius * dx);
+    for (const auto& x : r.fluid.positions()) EXPECT_LT((x - centre).norm(), radius);
+}
+
+TEST(BlockParticles, OverlappingRegionsCountOnce)
+{
+    // The circle overlaps the top of the box: a node is claimed by the first region holding it.
+    const BlockParticlesSpec s = readSpec(dict2D("0.005",
+        "water { type box; min (0 0 0); max (0.1 0.05 0); }\n"
+        "drop { type circle; centre (0.05 0.05 0); radius 0.02; }", "hydrostatic no;\n"));
+    const auto r = sph::generateParticles(s, water, gravity);
+    ASSERT_EQ(r.regionCounts.size(), 2u);
+    EXPECT_EQ(r.regionCounts[0], 200u);
+    std::size_t upperHalf = 0;
+    for (int i = 0; i < 20; ++i)
+        for (int j = 10; j < 20; ++j)
+        {
+            const sph::vector p(0.005 * (i + 0.5), 0.005 * (j + 0.5), 0);
+            if ((p - sph::vector(0.05, 0.05, 0)).norm() < 0.02) ++upperHalf;
+        }
+    EXPECT_GT(upperHalf, 0u);
+    EXPECT_EQ(r.regionCounts[1], upperHalf);
+    EXPECT_EQ(r.fluid.size(), r.regionCounts[0] + r.regionCounts[1]);
+    // No two particles at one place.
+    std::map<std::pair<long, long>, int> seen;
+    for (const auto& x : r.fluid.positions())
+    {
+        const std::pair<long, long> node(std::lround(x[0] / 0.005 - 0.5), std::lround(x[1] / 0.005 - 0.5));
+        EXPECT_EQ(++seen[node], 1) << x.transpose();
+    }
+}
+
+// -- the meniscus
+
+TEST(BlockParticles, MeniscusAddsExactlyTheNodesUnderTheProfile)
+{
+    const double dx = 0.002, depth = 0.05, height = 0.006, width = 0.01;
+    const BlockParticlesSpec s = readSpec(dict2D("0.002",
+        "water { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 0.006; width 0.01; } }", "hydrostatic no;\n"));
+    const auto r = sph::generateParticles(s, water, gravity);
+
+    // Direct count, column by column: nodes below depth + rise(distance to the nearer side wall).
+    std::map<long, std::size_t> expectedPerColumn, actualPerColumn;
+    std::size_t expected = 0;
+    const long n = 50;  // 0.1 / dx
+    for (long i = 0; i < n; ++i)
+    {
+        const double x = dx * (i + 0.5);
+        const double d = std::min(x, 0.1 - x);
+        const double top = depth + sph::meniscusRise(d, height, width);
+        for (long j = 0; j < n; ++j)
+        {
+            if (dx * (j + 0.5) < top)
+            {
+                ++expectedPerColumn[i];
+                ++expected;
+            }
+        }
+    }
+    const std::size_t flat = static_cast<std::size_t>(n * 25);  // the box without meniscus
+    ASSERT_GT(expected, flat);                                 // the profile does raise some nodes
+    EXPECT_EQ(r.fluid.size(), expected);
+    for (const auto& x : r.fluid.positions()) ++actualPerColumn[std::lround(x[0] / dx - 0.5)];
+    for (long i = 0; i < n; ++i)
+    {
+        EXPECT_EQ(actualPerColumn[i], expectedPerColumn[i]) << "column " << i;
+        // Away from the walls (d >= width) the surface is flat: depth / dx = 25 nodes.
+        const double x = dx * (i + 0.5);
+        if (std::min(x, 0.1 - x) >= width)
+        {
+            EXPECT_EQ(actualPerColumn[i], 25u) << "column " << i;
+        }
+    }
+    // Next to the wall the rise is largest: more nodes there than in the middle.
+    EXPECT_GT(actualPerColumn[0], 25u);
+    EXPECT_EQ(actualPerColumn[0], actualPerColumn[n - 1]);  // symmetric about the centre
+}
+
+TEST(BlockParticles, MeniscusOnlyAtWalls)
+{
+    // With periodic sides there is no wall to climb: the surface stays flat.
+    const std::string text =
+        "dimension 2;\ndx 0.002;\n"
+        "tank { min (0 0 0); max (0.1 0.1 0); boundary { xMin periodic; xMax periodic; yMin wall; yMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 0.006; width 0.01; } } }\n"
+        "hydrostatic no;\n";
+    const auto r = sph::generateParticles(readSpec(text), water, gravity);
+    EXPECT_EQ(r.fluid.size(), 50u * 25u);
+}
+
+TEST(BlockParticles, MeniscusRiseProfile)
+{
+    EXPECT_EQ(sph::meniscusRise(0, 2, 4), 2.0);
+    EXPECT_EQ(sph::meniscusRise(2, 2, 4), 0.5);  // 2 (1 - 1/2)^2
+    EXPECT_EQ(sph::meniscusRise(4, 2, 4), 0.0);
+    EXPECT_EQ(sph::meniscusRise(5, 2, 4), 0.0);
+    EXPECT_EQ(sph::meniscusRise(-1, 2, 4), 0.0);
+    EXPECT_EQ(sph::meniscusRise(1, 2, 0), 0.0);
+}
+
+// -- hydrostatic initial state
+
+TEST(BlockParticles, HydrostaticPressureDensityAndMass)
+{
+    const double dx = 0.005, depth = 0.05, g = 9.81;
+    const BlockParticlesSpec s = readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }"));
+    const auto r = sph::generateParticles(s, water, gravity);
+    ASSERT_EQ(r.fluid.size(), 200u);
+    const auto& x = r.fluid.positions();
+    const auto& p = r.fluid.scalarField("p");
+    const auto& rho = r.fluid.scalarField("rho");
+    const auto& m = r.fluid.scalarField("m");
+    // Round-off of the surface height (sums of a few multiples of dx): 1e-12 of the bottom pressure.
+    const double tol = 1e-12 * water.rho0 * g * depth;
+    std::size_t bottom = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        EXPECT_NEAR(p[i], water.rho0 * g * (depth - x[i][1]), tol) << "at " << x[i].transpose();
+        if (std::abs(x[i][1] - dx / 2) < 1e-12)
+        {
+            ++bottom;
+            EXPECT_NEAR(p[i], water.rho0 * g * (depth - dx / 2), tol);
+        }
+        // Linear state equation p = c0^2 (rho - rho0), and V = m / rho = dx^2.
+        EXPECT_DOUBLE_EQ(rho[i], water.rho0 + p[i] / (water.c0 * water.c0));
+        EXPECT_DOUBLE_EQ(m[i], rho[i] * dx * dx);
+        EXPECT_GT(p[i], 0.0);
+    }
+    EXPECT_EQ(bottom, 20u);
+}
+
+TEST(BlockParticles, HydrostaticFollowsGravityDirection)
+{
+    // Gravity along +x: "up" is -x, the free surface is the box's xMin face.
+    const BlockParticlesSpec s = readSpec(dict2D("0.005", "water { type box; min (0.05 0 0); max (0.1 0.1 0); }"));
+    const auto r = sph::generateParticles(s, water, sph::vector(2.0, 0, 0));
+    ASSERT_EQ(r.fluid.size(), 10u * 20u);
+    for (std::size_t i = 0; i < r.fluid.size(); ++i)
+    {
+        const double x = r.fluid.positions()[i][0];
+        EXPECT_NEAR(r.fluid.scalarField("p")[i], water.rho0 * 2.0 * (x - 0.05), 1e-12 * water.rho0 * 2.0 * 0.05);
+    }
+}
+
+TEST(BlockParticles, HydrostaticWithMeniscusUsesTheLocalSurface)
+{
+    const double dx = 0.002, g = 9.81;
+    const BlockParticlesSpec s = readSpec(dict2D("0.002",
+        "water { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 0.006; width 0.01; } }"));
+    const auto r = sph::generateParticles(s, water, gravity);
+    // Each column's surface is its top node plus half a spacing.
+    std::map<long, double> top;
+    for (const auto& x : r.fluid.positions())
+    {
+        const long c = std::lround(x[0] / dx - 0.5);
+        top[c] = std::max(top.count(c) ? top[c] : -HUGE_VAL, x[1] + dx / 2);
+    }
+    EXPECT_GT(top[0], top[25]);
+    for (std::size_t i = 0; i < r.fluid.size(); ++i)
+    {
+        const auto& x = r.fluid.positions()[i];
+        const double h = top[std::lround(x[0] / dx - 0.5)];
+        EXPECT_NEAR(r.fluid.scalarField("p")[i], water.rho0 * g * (h - x[1]), 1e-12 * water.rho0 * g * 0.06);
+    }
+}
+
+TEST(BlockParticles, DetachedDropDoesNotLoadTheWaterBelow)
+{
+    // A drop held above the pool: the pool's pressure comes from its own depth, not from the drop's
+    // top plus the air gap. (A column's "surface" must be the top of the fluid connected to the
+    // particle, or the pool starts over-pressured by rho0 g (gap + drop) and explodes.)
+    const double depth = 0.03, g = 9.81;
+    const BlockParticlesSpec s = readSpec(dict2D("0.005",
+        "pool { type box; min (0 0 0); max (0.1 0.03 0); }\n"
+        "drop { type circle; centre (0.05 0.075 0); radius 0.015; }"));
+    const auto r = sph::generateParticles(s, water, gravity);
+    ASSERT_EQ(r.regionCounts.at(0), 200u * 3u / 5u);  // 20 x 6 pool particles
+    double worst = 0;
+    sph::vector worstAt = sph::vector::Zero();
+    for (std::size_t i = 0; i < r.fluid.size(); ++i)
+    {
+        const auto& x = r.fluid.positions()[i];
+        if (x[1] >= depth) continue;  // the drop
+        const double error = std::abs(r.fluid.scalarField("p")[i] - water.rho0 * g * (depth - x[1]));
+        if (error > worst) { worst = error; worstAt = x; }
+    }
+    // Round-off only: 1e-12 of the pool's bottom pressure.
+    EXPECT_LE(worst, 1e-12 * water.rho0 * g * depth) << "pool pressure off by " << worst << " Pa at " << worstAt.transpose();
+}
+
+TEST(BlockParticles, HydrostaticNeedsGravityAlongAnAxis)
+{
+    const BlockParticlesSpec s = readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }"));
+    EXPECT_THROW(sph::generateParticles(s, water, sph::vector(1, -9.81, 0)), std::invalid_argument);
+    EXPECT_THROW(sph::generateParticles(s, water, sph::vector(0, 0, -9.81)), std::invalid_argument);  // z in 2D
+    EXPECT_THROW(sph::generateParticles(s, water, sph::vector::Zero()), std::invalid_argument);
+}
+
+// -- input errors
+
+TEST(BlockParticlesErrors, DxNotTilingTheTank)
+{
+    const std::string text = dict2D("0.003", "water { type box; min (0 0 0); max (0.1 0.05 0); }");
+    const IOError e = expectIOError([&] { readSpec(text); });
+    EXPECT_EQ(e.keyword(), "dx");
+    EXPECT_EQ(e.line(), lineOf(text, "dx 0.003"));
+    EXPECT_EQ(e.file(), "blockParticlesDict");
+    EXPECT_TRUE(contains(e.what(), "whole number")) << e.what();
+}
+
+TEST(BlockParticlesErrors, NonPositiveDx)
+{
+    expectIOError([&] { readSpec(dict2D("0", "water { type box; min (0 0 0); max (0.1 0.05 0); }")); });
+    expectIOError([&] { readSpec(dict2D("-0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }")); });
+}
+
+TEST(BlockParticlesErrors, UnknownRegionTypeListsValidTypes)
+{
+    const std::string text = dict2D("0.005", "water { type cylinder; min (0 0 0); max (0.1 0.05 0); }");
+    const IOError e = expectIOError([&] { readSpec(text); });
+    EXPECT_EQ(e.line(), lineOf(text, "cylinder"));
+    EXPECT_TRUE(contains(e.what(), "cylinder")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "box")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "circle")) << e.what();
+
+    // In 3D the round shape is a sphere, and a circle is not valid.
+    const std::string text3 =
+        "dimension 3;\ndx 0.01;\n"
+        "tank { min (0 0 0); max (0.1 0.1 0.1); boundary { xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall; } }\n"
+        "regions { drop { type circle; centre (0.05 0.05 0.05); radius 0.01; } }\n";
+    const IOError e3 = expectIOError([&] { readSpec(text3); });
+    EXPECT_TRUE(contains(e3.what(), "sphere")) << e3.what();
+}
+
+TEST(BlockParticlesErrors, MisspelledKeywordSuggestsTheRightOne)
+{
+    const std::string text = dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }", "hydrostatc no;\n");
+    const IOError e = expectIOError([&] { readSpec(text); });
+    EXPECT_EQ(e.line(), lineOf(text, "hydrostatc"));
+    EXPECT_TRUE(contains(e.what(), "hydrostatc")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "hydrostatic")) << "no suggestion in: " << e.what();
+}
+
+TEST(BlockParticlesErrors, MisspelledKeywordInARegionSuggestsTheRightOne)
+{
+    const std::string text = dict2D("0.005",
+        "water { type box; min (0 0 0); max (0.1 0.05 0);\n    menicsus { height 0.001; width 0.002; } }");
+    const IOError e = expectIOError([&] { readSpec(text); });
+    EXPECT_EQ(e.line(), lineOf(text, "menicsus"));
+    EXPECT_TRUE(contains(e.what(), "menicsus")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "meniscus")) << "no suggestion in: " << e.what();
+}
+
+TEST(BlockParticlesErrors, BadTankAndRegions)
+{
+    // max not above min
+    expectIOError([&] {
+        readSpec("dimension 2;\ndx 0.01;\ntank { min (0 0 0); max (0.1 0 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+                 "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\n");
+    });
+    // one periodic side without its partner
+    expectIOError([&] {
+        readSpec("dimension 2;\ndx 0.01;\ntank { min (0 0 0); max (0.1 0.1 0); boundary { xMin periodic; xMax wall; yMin wall; yMax wall; } }\n"
+                 "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\n");
+    });
+    // a boundary type that does not exist
+    expectIOError([&] {
+        readSpec("dimension 2;\ndx 0.01;\ntank { min (0 0 0); max (0.1 0.1 0); boundary { xMin wal; xMax wall; yMin wall; yMax wall; } }\n"
+                 "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\n");
+    });
+    // no region
+    expectIOError([&] { readSpec(dict2D("0.01", "")); });
+    // negative radius, bad meniscus, dimension 4
+    expectIOError([&] { readSpec(dict2D("0.01", "drop { type circle; centre (0.05 0.05 0); radius -0.01; }")); });
+    expectIOError([&] { readSpec(dict2D("0.01", "w { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 0.001; width 0; } }")); });
+    expectIOError([&] {
+        readSpec("dimension 4;\ndx 0.01;\ntank { min (0 0 0); max (0.1 0.1 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+                 "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\n");
+    });
+}

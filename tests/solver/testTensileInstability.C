@@ -1,0 +1,118 @@
+// Tensile instability: the rotating square patch (Colagrossi 2005; Sun et al. 2017, 2018; validation.md
+// 2(d)). A free square of fluid in rigid rotation u = omega (y, -x) has negative pressure inside (p = 0
+// on its edge, lap p = 2 rho omega^2). Standard SPH lets particles clump in pairs and open voids there
+// ("numerical cavitation"); deltaALESPH (shifting + tensile-instability control) keeps them ordered.
+//
+// Indicator of disorder: the fraction of particles whose nearest neighbour is closer than dx/2. On the
+// initial lattice it is 0; pairing under tension drives it up, and shifting keeps it near 0.
+#include "solverTestCases.H"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+namespace
+{
+
+using namespace sph;
+using sph::testing::boxTank;
+using sph::testing::makeSettings;
+using sph::testing::presetText;
+
+constexpr double L = 1.0, omega = 1.0, rho0 = 1.0, c0 = 10.0;  // Ma = omega L / (sqrt2 c0) ~ 0.07
+constexpr int nSide = 30;
+constexpr double dx = L / nSide;
+
+// The incompressible pressure of the rotating square: lap p = 2 rho omega^2 with p = 0 on the edge,
+// by the double sine series (odd m, n).
+double squarePressure(double x, double y)
+{
+    const double xs = x + 0.5 * L, ys = y + 0.5 * L;
+    double p = 0;
+    for (int m = 1; m < 60; m += 2)
+        for (int n = 1; n < 60; n += 2)
+        {
+            const double k2 = (m * m + n * n) * M_PI * M_PI / (L * L);
+            p -= 32 * rho0 * omega * omega / (m * n * M_PI * M_PI * k2) * std::sin(m * M_PI * xs / L) * std::sin(n * M_PI * ys / L);
+        }
+    return p;
+}
+
+ParticleSet rotatingSquare()
+{
+    ParticleSet set("fluid");
+    auto& x = set.positions();
+    auto& U = set.vectorField("U");
+    auto& rho = set.scalarField("rho");
+    auto& m = set.scalarField("m");
+    auto& id = set.labelField("id");
+    for (int j = 0; j < nSide; ++j)
+        for (int i = 0; i < nSide; ++i)
+        {
+            const vector p(-0.5 * L + (i + 0.5) * dx, -0.5 * L + (j + 0.5) * dx, 0);
+            x.push_back(p);
+            U.push_back(vector(omega * p[1], -omega * p[0], 0));
+            const double r = rho0 + squarePressure(p[0], p[1]) / (c0 * c0);
+            rho.push_back(r);
+            m.push_back(r * dx * dx);
+            id.push_back(static_cast<label>(id.size()));
+        }
+    return set;
+}
+
+double pairedFraction(const std::vector<Eigen::Vector2d>& x, double coreRadius = HUGE_VAL)
+{
+    long paired = 0, counted = 0;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& xi : x) centre += xi / static_cast<double>(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        if ((x[i] - centre).norm() > coreRadius) continue;
+        ++counted;
+        double nearest = HUGE_VAL;
+        for (std::size_t j = 0; j < x.size(); ++j)
+            if (j != i) nearest = std::min(nearest, (x[i] - x[j]).norm());
+        if (nearest < 0.5 * dx) ++paired;
+    }
+    return static_cast<double>(paired) / static_cast<double>(counted);
+}
+
+double runTo(const std::string& schemes, double endTime, double& minPressure)
+{
+    const Tank tank = boxTank(2, dx, vector(-3, -3, 0), vector(3, 3, 0), BoundaryType::open);
+    FlowSolver<2> solver(makeSettings(tank, schemes, rho0, 0.0, c0, vector::Zero()), rotatingSquare());
+    double t = 0;
+    minPressure = HUGE_VAL;
+    long steps = 0;
+    const auto start = std::chrono::steady_clock::now();
+    while (t < endTime - 1e-12)
+    {
+        t += solver.step(t, endTime - t);
+        ++steps;
+        minPressure = std::min(minPressure, solver.diagnostics().pMin);
+    }
+    std::cout << steps << " steps in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+    std::cout << "core paired " << pairedFraction(solver.state().x, 0.3 * L) << "\n";
+    return pairedFraction(solver.state().x);
+}
+
+TEST(TensileInstability, StandardSphPairsDeltaAleSphDoesNot)
+{
+    const double endTime = std::getenv("TENSILE_END") ? std::atof(std::getenv("TENSILE_END")) : 2.0;  // about a third of a turn: long enough for standard SPH to pair up
+    double pMinStandard, pMinAle;
+    const double standard = runTo(presetText("standardSPH"), endTime, pMinStandard);
+    const double ale = runTo(presetText("deltaALESPH", "particleShifting { Uref 1; }"), endTime, pMinAle);
+    std::cout << "paired fraction: standardSPH " << standard << ", deltaALESPH " << ale << "; min pressure "
+              << pMinStandard << ", " << pMinAle << " (rho omega^2 L^2 = " << rho0 * omega * omega * L * L << ")\n";
+    // Both runs feel the same strong tension (the centre pressure of the series, about -0.15 rho omega^2 L^2).
+    EXPECT_LT(pMinStandard, -0.1 * rho0 * omega * omega * L * L);
+    EXPECT_LT(pMinAle, -0.1 * rho0 * omega * omega * L * L);
+    // Thresholds from the indicator's meaning: a tenth of the particles paired is a visibly broken
+    // lattice; a hundredth is the noise of a free surface being rearranged.
+    EXPECT_GT(standard, 0.1);
+    EXPECT_LT(ale, 0.01);
+}
+
+} // namespace
