@@ -13,13 +13,16 @@ function(sloshsph_add_test_suite name dir)
     SLOSHSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SLOSHSPH_BIN_DIR="${PROJECT_SOURCE_DIR}/platforms/bin")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests DISCOVERY_TIMEOUT 60)
+  # One OpenMP thread per test: ctest runs two tests at once on two cores, and OpenMP threads that spin
+  # on an oversubscribed machine cost more than they give (measured: 90 % of the time in libgomp).
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
 sloshsph_add_test_suite(testParticleFields particleFields particleFields)
 sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
-sloshsph_add_test_suite(testApplications applications particleFields)
+sloshsph_add_test_suite(testApplications applications particleFields sphModels)
 sloshsph_add_test_suite(testSolver solver sphModels)
 
 # Suites that run the applications need them built first.

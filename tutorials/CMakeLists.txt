@@ -7,12 +7,22 @@ set(sloshsph_tutorials
 # The tree holding etc/RunFunctions and platforms/bin, which the copied cases cannot find by path.
 get_filename_component(sloshsph_tree ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 
-foreach(tutorial IN LISTS sloshsph_tutorials)
-  add_test(NAME tutorial.${tutorial}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorialTest ${tutorial} ${CMAKE_BINARY_DIR}/tutorialsTest
+# A tutorial's test: its Allrun -test, with extra Allrun options after the name.
+function(sloshsph_add_tutorial_test testName tutorial)
+  add_test(NAME ${testName}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorialTest ${tutorial} ${CMAKE_BINARY_DIR}/tutorialsTest ${ARGN}
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(tutorial.${tutorial} PROPERTIES
-    ENVIRONMENT "SLOSHSPH_DIR=${sloshsph_tree}"
+  set_tests_properties(${testName} PROPERTIES
+    ENVIRONMENT "SLOSHSPH_DIR=${sloshsph_tree};OMP_NUM_THREADS=1"
     LABELS tutorial
     TIMEOUT 1200)
+endfunction()
+
+foreach(tutorial IN LISTS sloshsph_tutorials)
+  sloshsph_add_tutorial_test(tutorial.${tutorial} ${tutorial})
+endforeach()
+
+# Every preset runs the hydrostatic tank (the default run above is deltaSPH).
+foreach(preset standardSPH deltaLESSPH deltaALESPH)
+  sloshsph_add_tutorial_test(tutorial.hydrostaticTank.${preset} hydrostaticTank -scheme ${preset})
 endforeach()

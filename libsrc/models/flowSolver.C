@@ -332,10 +332,10 @@ void FlowSolver<D>::renormalisationPass(const State& s)
         if (renorm)
         {
             lambda_[i] = minSymmetricEigenvalue<D>(B);
-            // A particle with too few neighbours (a splash) keeps the plain gradients.
-            const double det = B.determinant();
+            // A particle with too few neighbours (a splash, lambda at or below the free-surface threshold
+            // 0.2) keeps the plain gradients: there the inverse would amplify noise without bound.
             Mat L = Mat::Identity();
-            if (std::abs(det) > 1e-6) L = B.inverse();
+            if (lambda_[i] > 0.2) L = B.inverse();
             L_[i] = L;
             const Vec nu = L * sumGrad;
             const double nn = nu.norm();

@@ -3,15 +3,16 @@
 // on its edge, lap p = 2 rho omega^2). Standard SPH lets particles clump in pairs and open voids there
 // ("numerical cavitation"); deltaALESPH (shifting + tensile-instability control) keeps them ordered.
 //
-// Indicator of disorder: the fraction of particles whose nearest neighbour is closer than dx/2. On the
-// initial lattice it is 0; pairing under tension drives it up, and shifting keeps it near 0.
+// Indicator of disorder: the fraction of particles in the patch's core (within 0.3 L of its centroid)
+// whose nearest neighbour is closer than dx/2. On the initial lattice it is 0; pairing under tension
+// drives it up, and shifting keeps it near 0. Measured (30 x 30 particles, t = 2): standardSPH 0.34,
+// deltaALESPH 0.
 #include "solverTestCases.H"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 
 namespace
 {
@@ -24,6 +25,9 @@ using sph::testing::presetText;
 constexpr double L = 1.0, omega = 1.0, rho0 = 1.0, c0 = 10.0;  // Ma = omega L / (sqrt2 c0) ~ 0.07
 constexpr int nSide = 30;
 constexpr double dx = L / nSide;
+// The core, where the tension is strongest (the series' pressure minimum sits at the centre): the
+// indicator is taken there, away from the free surface, whose particles rearrange in any scheme.
+constexpr double coreRadius = 0.3 * L;
 
 // The incompressible pressure of the rotating square: lap p = 2 rho omega^2 with p = 0 on the edge,
 // by the double sine series (odd m, n).
@@ -94,23 +98,23 @@ double runTo(const std::string& schemes, double endTime, double& minPressure)
         minPressure = std::min(minPressure, solver.diagnostics().pMin);
     }
     std::cout << steps << " steps in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
-    std::cout << "core paired " << pairedFraction(solver.state().x, 0.3 * L) << "\n";
-    return pairedFraction(solver.state().x);
+    std::cout << "paired fraction in the whole patch " << pairedFraction(solver.state().x) << "\n";
+    return pairedFraction(solver.state().x, coreRadius);
 }
 
 TEST(TensileInstability, StandardSphPairsDeltaAleSphDoesNot)
 {
-    const double endTime = std::getenv("TENSILE_END") ? std::atof(std::getenv("TENSILE_END")) : 2.0;  // about a third of a turn: long enough for standard SPH to pair up
+    const double endTime = 2.0;  // a third of a turn: standard SPH's core has paired up by then
     double pMinStandard, pMinAle;
     const double standard = runTo(presetText("standardSPH"), endTime, pMinStandard);
     const double ale = runTo(presetText("deltaALESPH", "particleShifting { Uref 1; }"), endTime, pMinAle);
-    std::cout << "paired fraction: standardSPH " << standard << ", deltaALESPH " << ale << "; min pressure "
+    std::cout << "core paired fraction: standardSPH " << standard << ", deltaALESPH " << ale << "; min pressure "
               << pMinStandard << ", " << pMinAle << " (rho omega^2 L^2 = " << rho0 * omega * omega * L * L << ")\n";
     // Both runs feel the same strong tension (the centre pressure of the series, about -0.15 rho omega^2 L^2).
     EXPECT_LT(pMinStandard, -0.1 * rho0 * omega * omega * L * L);
     EXPECT_LT(pMinAle, -0.1 * rho0 * omega * omega * L * L);
-    // Thresholds from the indicator's meaning: a tenth of the particles paired is a visibly broken
-    // lattice; a hundredth is the noise of a free surface being rearranged.
+    // Thresholds from the indicator's meaning: a tenth of the core paired is a visibly broken lattice;
+    // under a hundredth is an intact one (a handful of the core's ~250 particles).
     EXPECT_GT(standard, 0.1);
     EXPECT_LT(ale, 0.01);
 }

@@ -1,0 +1,693 @@
+#include "energyBudget.H"
+
+#include "caseProperties.H"
+#include "dictionary.H"
+#include "energyChannels.H"
+#include "tankMotion.H"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace sph
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+constexpr double notANumber = std::numeric_limits<double>::quiet_NaN();
+
+// The columns the analysis reads; the function object writes them all.
+const std::vector<std::string>& requiredColumns()
+{
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n{"time", "EM", "EC", "WN", "residual", "PN"};
+        for (const auto& w : channelNames())
+        {
+            n.push_back(w);
+            n.push_back("P" + w.substr(1));
+        }
+        return n;
+    }();
+    return names;
+}
+
+std::string powerOf(const std::string& work) { return "P" + work.substr(1); }
+
+// A number that fills the whole field (strtod alone accepts "1.5abc").
+bool parseNumber(const std::string& text, double& value)
+{
+    errno = 0;
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    return end != text.c_str() && *end == '\0' && errno != ERANGE && std::isfinite(value);
+}
+
+bool isBlank(const std::string& line)
+{
+    return line.find_first_not_of(" \t\r") == std::string::npos;
+}
+
+std::string formatNumber(double v, int precision = 10)
+{
+    std::ostringstream os;
+    os << std::setprecision(precision) << v;
+    return os.str();
+}
+
+// An empty CSV field for an undefined share.
+std::string csvNumber(double v) { return std::isnan(v) ? std::string() : formatNumber(v); }
+
+std::string percent(double share)
+{
+    if (std::isnan(share)) return "-";
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(2) << 100 * share << " %";
+    return os.str();
+}
+
+std::string shellQuote(const std::string& s)
+{
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// Enhanced-text titles for gnuplot (a bare '_' would subscript the rest of a word).
+std::string plotTitle(const std::string& column)
+{
+    static const std::map<std::string, std::string> titles{
+        {"WV", "-W_V"},
+        {"WVturb", "-W_V^{turb}"},
+        {"WN", "-W_N"},
+        {"PV", "-P_V"},
+        {"PVturb", "-P_V^{turb}"},
+        {"PN", "-P_N"},
+        {"PN_diffusion", "-P_{N,diffusion}"},
+        {"PN_shifting", "-P_{N,shifting}"},
+        {"PN_tensile", "-P_{N,tensile}"},
+        {"PN_artificial", "-P_{N,artificial}"},
+        {"PN_wall", "-P_{N,wall}"}};
+    const auto it = titles.find(column);
+    return it != titles.end() ? it->second : "-" + column;
+}
+
+} // namespace
+
+// ------------------------------------------------------------------------------------------- series
+
+bool EnergySeries::has(const std::string& name) const
+{
+    return std::find(columns.begin(), columns.end(), name) != columns.end();
+}
+
+std::size_t EnergySeries::index(const std::string& name) const
+{
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw std::runtime_error("energy.dat has no column " + name);
+    return static_cast<std::size_t>(it - columns.begin());
+}
+
+std::vector<double> EnergySeries::column(const std::string& name) const
+{
+    const std::size_t c = index(name);
+    std::vector<double> v;
+    v.reserve(rows.size());
+    for (const auto& r : rows) v.push_back(r[c]);
+    return v;
+}
+
+EnergySeries readEnergyFile(const fs::path& file)
+{
+    std::ifstream is(file);
+    if (!is) throw IOError(file.string(), 0, "", "cannot open the energy file");
+    EnergySeries s;
+    std::string line;
+    int lineNo = 0, headerLine = 0;
+    while (std::getline(is, line))
+    {
+        ++lineNo;
+        if (isBlank(line)) continue;
+        const std::size_t first = line.find_first_not_of(" \t");
+        if (headerLine == 0)
+        {
+            if (line[first] != '#')
+                throw IOError(file.string(), lineNo, "", "expected the header line '# time EK EP ...' naming the columns");
+            std::istringstream names(line.substr(first + 1));
+            for (std::string name; names >> name;)
+            {
+                if (s.has(name)) throw IOError(file.string(), lineNo, "", "column " + name + " appears twice in the header");
+                s.columns.push_back(name);
+            }
+            if (s.columns.empty() || s.columns[0] != "time")
+                throw IOError(file.string(), lineNo, "", "the header's first column must be time");
+            for (const auto& name : requiredColumns())
+                if (!s.has(name)) throw IOError(file.string(), lineNo, "", "the header has no column " + name);
+            headerLine = lineNo;
+            continue;
+        }
+        if (line[first] == '#') continue;  // a comment after the header
+
+        std::istringstream fields(line);
+        std::vector<double> row;
+        row.reserve(s.columns.size());
+        std::size_t count = 0;
+        for (std::string field; fields >> field; ++count)
+        {
+            double v = 0;
+            if (count < s.columns.size() && !parseNumber(field, v))
+                throw IOError(file.string(), lineNo, "",
+                              "column " + std::to_string(count + 1) + " (" + s.columns[count] + "): '" + field
+                                  + "' is not a finite number");
+            row.push_back(v);
+        }
+        if (count != s.columns.size())
+            throw IOError(file.string(), lineNo, "",
+                          "expected " + std::to_string(s.columns.size()) + " columns as in the header, found "
+                              + std::to_string(count));
+        if (!s.rows.empty() && row[0] < s.rows.back()[0])
+            throw IOError(file.string(), lineNo, "",
+                          "time " + formatNumber(row[0]) + " goes back from " + formatNumber(s.rows.back()[0]));
+        // A forced last row at the time of a regular one: the later row wins, as across restarts.
+        if (!s.rows.empty() && row[0] == s.rows.back()[0]) s.rows.back() = std::move(row);
+        else s.rows.push_back(std::move(row));
+    }
+    if (headerLine == 0) throw IOError(file.string(), lineNo, "", "empty energy file: no header line");
+
+    EnergySource source;
+    source.file = file;
+    source.rows = s.rows.size();
+    if (!s.rows.empty())
+    {
+        source.tFirst = s.rows.front()[0];
+        source.tLast = s.rows.back()[0];
+    }
+    s.sources.push_back(source);
+    return s;
+}
+
+void mergeEnergySeries(EnergySeries& merged, const EnergySeries& later)
+{
+    if (merged.columns.empty()) merged.columns = later.columns;
+    const fs::path laterFile = later.sources.empty() ? fs::path() : later.sources.front().file;
+    if (later.columns != merged.columns)
+    {
+        const std::string firstFile = merged.sources.empty() ? std::string("the first file")
+                                                             : merged.sources.front().file.string();
+        throw IOError(laterFile.string(), 1, "", "the columns differ from those of " + firstFile);
+    }
+    std::size_t replaced = 0;
+    if (!later.rows.empty())
+    {
+        // Times are printed with 12 digits: a restart time read back from its folder name may differ from
+        // the accumulated time of the earlier run in the last digits.
+        const double t0 = later.rows.front()[0];
+        const double tol = 1e-9 * std::abs(t0);
+        const auto keep = std::find_if(merged.rows.begin(), merged.rows.end(),
+                                       [&](const std::vector<double>& r) { return r[0] >= t0 - tol; });
+        replaced = static_cast<std::size_t>(merged.rows.end() - keep);
+        merged.rows.erase(keep, merged.rows.end());
+        merged.rows.insert(merged.rows.end(), later.rows.begin(), later.rows.end());
+    }
+    for (EnergySource source : later.sources)
+    {
+        source.replaced = replaced;
+        replaced = 0;
+        merged.sources.push_back(source);
+    }
+    merged.warnings.insert(merged.warnings.end(), later.warnings.begin(), later.warnings.end());
+}
+
+EnergySeries readEnergySeries(const fs::path& functionDir)
+{
+    if (!fs::is_directory(functionDir))
+        throw IOError(functionDir.string(), 0, "",
+                      "no such folder: the case has no output of an energy function object of this name "
+                      "(system/controlDict: functions { <name> { type energy; } })");
+    std::vector<std::pair<double, fs::path>> folders;
+    for (const auto& entry : fs::directory_iterator(functionDir))
+    {
+        double t = 0;
+        if (entry.is_directory() && parseNumber(entry.path().filename().string(), t)) folders.emplace_back(t, entry.path());
+    }
+    std::sort(folders.begin(), folders.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+    EnergySeries merged;
+    for (const auto& [t, folder] : folders)
+    {
+        const fs::path file = folder / "energy.dat";
+        if (!fs::exists(file))
+        {
+            merged.warnings.push_back("no energy.dat in " + folder.string() + ": skipped");
+            continue;
+        }
+        mergeEnergySeries(merged, readEnergyFile(file));
+    }
+    if (merged.sources.empty()) throw IOError(functionDir.string(), 0, "", "no <startTime>/energy.dat in this folder");
+    if (merged.rows.empty()) throw IOError(merged.sources.back().file.string(), 0, "", "no rows in the energy files");
+
+    const auto& first = merged.rows.front();
+    bool worksAtZero = true;
+    for (const auto& w : dissipationChannels()) worksAtZero = worksAtZero && first[merged.index(w)] == 0;
+    worksAtZero = worksAtZero && first[merged.index("Wext")] == 0;
+    if (!worksAtZero)
+        merged.warnings.push_back("the first row (t = " + formatNumber(first[0])
+                                  + ") has non-zero works: the output of the run's start is missing, so works and "
+                                    "energies are taken relative to that row");
+    return merged;
+}
+
+// ------------------------------------------------------------------------------------------ budget
+
+const std::vector<std::string>& dissipationChannels()
+{
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n(channelNames().begin() + 1, channelNames().end());
+        n.push_back("WN");
+        return n;
+    }();
+    return names;
+}
+
+EnergyBudget computeEnergyBudget(const EnergySeries& s)
+{
+    if (s.rows.empty()) throw std::runtime_error("the energy series has no rows");
+    const auto& first = s.rows.front();
+    const auto& last = s.rows.back();
+    const std::size_t iWext = s.index("Wext"), iEM = s.index("EM"), iEC = s.index("EC"), iRes = s.index("residual");
+    const std::size_t iWV = s.index("WV"), iWVturb = s.index("WVturb"), iWN = s.index("WN");
+
+    EnergyBudget b;
+    b.tStart = first[0];
+    b.tEnd = last[0];
+    b.wextEnd = last[iWext] - first[iWext];
+    b.dEM = last[iEM] - first[iEM];
+    b.dEC = last[iEC] - first[iEC];
+    b.dissipatedTotal = -((last[iWV] - first[iWV]) + (last[iWVturb] - first[iWVturb]) + (last[iWN] - first[iWN]));
+    const double E0 = first[iEM] + first[iEC];
+    for (const auto& r : s.rows)
+    {
+        b.wextMaxAbs = std::max(b.wextMaxAbs, std::abs(r[iWext] - first[iWext]));
+        b.energyChangeMaxAbs = std::max(b.energyChangeMaxAbs, std::abs(r[iEM] + r[iEC] - E0));
+        if (std::abs(r[iRes]) > b.residualMaxAbs)
+        {
+            b.residualMaxAbs = std::abs(r[iRes]);
+            b.residualMaxTime = r[0];
+        }
+    }
+    for (const auto& name : dissipationChannels())
+    {
+        const std::size_t c = s.index(name);
+        ChannelShare ch;
+        ch.name = name;
+        ch.dissipated = -(last[c] - first[c]);
+        ch.share = b.dissipatedTotal != 0 ? ch.dissipated / b.dissipatedTotal : notANumber;
+        b.channels.push_back(ch);
+    }
+    // Without external work (a tank at rest) the residual is measured against what the energy did.
+    if (b.wextMaxAbs > 0)
+    {
+        b.residualReference = "max|Wext|";
+        b.residualRelative = b.residualMaxAbs / b.wextMaxAbs;
+    }
+    else if (b.energyChangeMaxAbs > 0)
+    {
+        b.residualReference = "max|EM+EC-EM0-EC0|";
+        b.residualRelative = b.residualMaxAbs / b.energyChangeMaxAbs;
+    }
+    else
+    {
+        b.residualReference = "none";
+        b.residualRelative = notANumber;
+    }
+    return b;
+}
+
+// ------------------------------------------------------------------------------------------ events
+
+std::vector<double> dissipationRate(const EnergySeries& s)
+{
+    const std::size_t iPV = s.index("PV"), iPVturb = s.index("PVturb"), iPN = s.index("PN");
+    std::vector<double> D;
+    D.reserve(s.size());
+    for (const auto& r : s.rows) D.push_back(-(r[iPV] + r[iPVturb] + r[iPN]));
+    return D;
+}
+
+double workAt(const EnergySeries& s, const std::string& work, double t)
+{
+    if (s.rows.empty()) throw std::runtime_error("the energy series has no rows");
+    const std::size_t w = s.index(work), p = s.index(powerOf(work));
+    if (t <= s.rows.front()[0]) return s.rows.front()[w];
+    if (t >= s.rows.back()[0]) return s.rows.back()[w];
+    const auto next = std::upper_bound(s.rows.begin(), s.rows.end(), t,
+                                       [](double value, const std::vector<double>& r) { return value < r[0]; });
+    const auto& r1 = *next;
+    const auto& r0 = *(next - 1);
+    const double h = r1[0] - r0[0], x = (t - r0[0]) / h;
+    const double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
+    const double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
+    return h00 * r0[w] + h10 * h * r0[p] + h01 * r1[w] + h11 * h * r1[p];
+}
+
+ImpactEvents findImpactEvents(const EnergySeries& s, double fraction, const EnergyBudget& budget)
+{
+    if (!(fraction > 0 && fraction < 1))
+        throw std::runtime_error("the event threshold must be a fraction of the largest dissipation rate, between 0 and 1; found "
+                                 + formatNumber(fraction));
+    ImpactEvents result;
+    result.fraction = fraction;
+    const std::vector<double> D = dissipationRate(s);
+    const std::size_t n = D.size();
+    if (n == 0) return result;
+    const auto maxIt = std::max_element(D.begin(), D.end());
+    result.maxRate = *maxIt;
+    result.maxRateTime = s.time(static_cast<std::size_t>(maxIt - D.begin()));
+    result.threshold = fraction * result.maxRate;
+    if (!(result.maxRate > 0)) return result;  // nothing dissipates: no events
+    const double thr = result.threshold;
+
+    // Where D crosses the threshold between rows a and a + 1.
+    auto crossing = [&](std::size_t a) {
+        const double ta = s.time(a), tb = s.time(a + 1);
+        return ta + (thr - D[a]) / (D[a + 1] - D[a]) * (tb - ta);
+    };
+    // The vertex of the parabola through rows k - 1, k, k + 1 (any spacing).
+    auto peakTime = [&](std::size_t k) {
+        if (k == 0 || k + 1 >= n) return s.time(k);
+        const double x1 = s.time(k - 1) - s.time(k), x3 = s.time(k + 1) - s.time(k);
+        const double y1 = D[k - 1] - D[k], y3 = D[k + 1] - D[k];
+        // y = A x^2 + B x through (x1, y1), (0, 0), (x3, y3).
+        const double A = (y1 / x1 - y3 / x3) / (x1 - x3);
+        const double B = y1 / x1 - A * x1;
+        if (!(A < 0)) return s.time(k);
+        const double xv = std::clamp(-B / (2 * A), x1, x3);
+        return s.time(k) + xv;
+    };
+
+    for (std::size_t i = 0; i < n;)
+    {
+        if (!(D[i] > thr))
+        {
+            ++i;
+            continue;
+        }
+        ImpactEvent ev;
+        ev.start = i == 0 ? s.time(0) : crossing(i - 1);
+        std::size_t j = i, peak = i;
+        for (; j < n && D[j] > thr; ++j)
+            if (D[j] > D[peak]) peak = j;
+        ev.end = j == n ? s.time(n - 1) : crossing(j - 1);
+        ev.truncated = i == 0 || j == n;
+        ev.peakRate = D[peak];
+        ev.peakTime = peakTime(peak);
+        for (const auto& name : dissipationChannels())
+            ev.dissipated.push_back(-(workAt(s, name, ev.end) - workAt(s, name, ev.start)));
+        ev.total = -((workAt(s, "WV", ev.end) - workAt(s, "WV", ev.start))
+                     + (workAt(s, "WVturb", ev.end) - workAt(s, "WVturb", ev.start))
+                     + (workAt(s, "WN", ev.end) - workAt(s, "WN", ev.start)));
+        ev.share = budget.dissipatedTotal != 0 ? ev.total / budget.dissipatedTotal : notANumber;
+        result.share += ev.share;
+        result.events.push_back(ev);
+        i = j;
+    }
+    if (result.events.empty()) result.share = 0;
+    return result;
+}
+
+// ------------------------------------------------------------------------------------------ reports
+
+void printEnergyBudget(std::ostream& os, const EnergyBudget& b)
+{
+    const auto flags = os.flags();
+    const auto precision = os.precision();
+    os << std::setprecision(6);
+    auto line = [&](const std::string& label, double value, const std::string& note = "") {
+        os << "    " << std::left << std::setw(22) << label << std::right << std::setw(14) << value;
+        if (!note.empty()) os << "  " << note;
+        os << "\n";
+    };
+    os << "Energy budget from t = " << b.tStart << " to " << b.tEnd << " s (energies in J, J/m in 2D)\n\n";
+    os << "External work\n";
+    line("Wext(end)", b.wextEnd, "put in by the tank motion");
+    line("max|Wext|", b.wextMaxAbs, "over time");
+    os << "\nDissipated (-W at the end)" << std::setw(22) << "share\n";
+    for (const auto& ch : b.channels)
+    {
+        const bool sum = ch.name == "WN";
+        os << "    " << std::left << std::setw(22) << (sum ? ch.name + " (sum)" : ch.name) << std::right
+           << std::setw(14) << ch.dissipated << std::setw(10) << percent(ch.share) << "\n";
+    }
+    os << "    " << std::left << std::setw(22) << "total" << std::right << std::setw(14) << b.dissipatedTotal
+       << std::setw(10) << percent(b.dissipatedTotal != 0 ? 1.0 : notANumber) << "\n";
+    os << "\nEnergy change\n";
+    line("EM(end) - EM0", b.dEM);
+    line("EC(end) - EC0", b.dEC);
+    os << "\nClosure: residual = (EM + EC - EM0 - EC0) - Wext - (WV + WVturb + WN)\n";
+    line("max|residual|", b.residualMaxAbs, "at t = " + formatNumber(b.residualMaxTime, 6));
+    if (b.residualReference == "none")
+        os << "    no external work and no energy change: no reference for the residual\n";
+    else
+        line("relative", b.residualRelative,
+             "of " + b.residualReference + (b.residualReference == "max|Wext|" ? "" : " (no external work)"));
+    os.flags(flags);
+    os.precision(precision);
+}
+
+void printImpactEvents(std::ostream& os, const ImpactEvents& e)
+{
+    const auto flags = os.flags();
+    const auto precision = os.precision();
+    os << std::setprecision(6);
+    os << "Impact events: D(t) = -(PV + PVturb + PN) above " << e.threshold << " W (" << 100 * e.fraction
+       << " % of max D = " << e.maxRate << " at t = " << e.maxRateTime << ")\n";
+    if (e.events.empty())
+    {
+        os << "    none\n";
+    }
+    else
+    {
+        os << "    " << std::setw(3) << "#" << std::setw(12) << "start" << std::setw(12) << "end" << std::setw(12)
+           << "peak" << std::setw(13) << "D(peak)" << std::setw(13) << "dissipated" << std::setw(10) << "share";
+        for (const auto& name : dissipationChannels()) os << std::setw(15) << name;
+        os << "\n";
+        for (std::size_t k = 0; k < e.events.size(); ++k)
+        {
+            const ImpactEvent& ev = e.events[k];
+            os << "    " << std::setw(3) << k + 1 << std::setw(12) << ev.start << std::setw(12) << ev.end
+               << std::setw(12) << ev.peakTime << std::setw(13) << ev.peakRate << std::setw(13) << ev.total
+               << std::setw(10) << percent(ev.share);
+            for (double d : ev.dissipated) os << std::setw(15) << d;
+            os << (ev.truncated ? "  (cut by the start or end of the output)" : "") << "\n";
+        }
+        os << "    all events: " << percent(e.share) << " of the dissipation\n";
+    }
+    os.flags(flags);
+    os.precision(precision);
+}
+
+void writeBudgetCsv(const fs::path& file, const EnergyBudget& b)
+{
+    std::ofstream os(file);
+    if (!os) throw IOError(file.string(), 0, "", "cannot open for writing");
+    os << "quantity,value,share,note\n";
+    os << "tStart," << formatNumber(b.tStart) << ",,s\n";
+    os << "tEnd," << formatNumber(b.tEnd) << ",,s\n";
+    os << "Wext_end," << formatNumber(b.wextEnd) << ",,external work put in at the end\n";
+    os << "Wext_maxAbs," << formatNumber(b.wextMaxAbs) << ",,max over time of |Wext|\n";
+    for (const auto& ch : b.channels)
+        os << "dissipated_" << ch.name << "," << formatNumber(ch.dissipated) << "," << csvNumber(ch.share) << ","
+           << (ch.name == "WN" ? "sum of the WN parts" : "") << "\n";
+    os << "dissipated_total," << formatNumber(b.dissipatedTotal) << ","
+       << csvNumber(b.dissipatedTotal != 0 ? 1.0 : notANumber) << ",-(WV + WVturb + WN)\n";
+    os << "dEM," << formatNumber(b.dEM) << ",,EM(end) - EM0\n";
+    os << "dEC," << formatNumber(b.dEC) << ",,EC(end) - EC0\n";
+    os << "residual_maxAbs," << formatNumber(b.residualMaxAbs) << ",,at t = " << formatNumber(b.residualMaxTime) << "\n";
+    os << "residual_relative," << csvNumber(b.residualRelative) << ",,relative to " << b.residualReference << "\n";
+    if (!os) throw IOError(file.string(), 0, "", "write failed");
+}
+
+void writeEventsCsv(const fs::path& file, const ImpactEvents& e)
+{
+    std::ofstream os(file);
+    if (!os) throw IOError(file.string(), 0, "", "cannot open for writing");
+    os << "event,start,end,peakTime,peakRate,threshold,truncated";
+    for (const auto& name : dissipationChannels()) os << ",dissipated_" << name;
+    os << ",dissipated_total,share\n";
+    for (std::size_t k = 0; k < e.events.size(); ++k)
+    {
+        const ImpactEvent& ev = e.events[k];
+        os << k + 1 << "," << formatNumber(ev.start) << "," << formatNumber(ev.end) << "," << formatNumber(ev.peakTime)
+           << "," << formatNumber(ev.peakRate) << "," << formatNumber(e.threshold) << "," << (ev.truncated ? 1 : 0);
+        for (double d : ev.dissipated) os << "," << formatNumber(d);
+        os << "," << formatNumber(ev.total) << "," << csvNumber(ev.share) << "\n";
+    }
+    if (!os) throw IOError(file.string(), 0, "", "write failed");
+}
+
+// ------------------------------------------------------------------------------------------- plots
+
+TankAccelerationCurve tankAcceleration(const fs::path& caseDir, const EnergySeries& s, std::vector<std::string>& warnings)
+{
+    TankAccelerationCurve curve;
+    if (!fs::exists(caseDir / "constant/motionProperties")) return curve;
+    try
+    {
+        const vector g = readGravity(caseDir);
+        const MotionProperties props = readMotionProperties(caseDir, g);
+        if (props.motion.kind() == TankMotion::Kind::none) return curve;
+        const double gNorm = g.norm();
+        const double scale = gNorm > 0 ? 1 / gNorm : 1;
+        if (!(gNorm > 0)) curve.label = "a(t) [m/s^2]";
+        curve.values.reserve(s.size());
+        for (const auto& r : s.rows)
+        {
+            double a = notANumber;
+            try
+            {
+                a = props.motion.acceleration(r[0]) * scale;
+            }
+            catch (const std::exception&)
+            {
+                // A time outside a tabulated motion: leave a gap in the curve.
+            }
+            curve.values.push_back(a);
+        }
+    }
+    catch (const std::exception& e)
+    {
+        curve.values.clear();
+        warnings.push_back(std::string("cannot read the tank motion, so the dissipation plot has no acceleration axis:\n")
+                           + e.what());
+    }
+    return curve;
+}
+
+void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const ImpactEvents& events,
+                          const TankAccelerationCurve& acceleration)
+{
+    // budgetSeries.dat: the curves of both plots, merged over the restarts.
+    const auto& first = s.rows.front();
+    const std::size_t iEM = s.index("EM"), iEC = s.index("EC");
+    const double E0 = first[iEM] + first[iEC];
+    const std::vector<std::string> works{"WV", "WVturb", "WN"};
+    std::vector<std::string> powers{"PV", "PVturb", "PN"};
+    // The parts of P_N that are not identically 0: a switched-off term leaves its channel at exactly 0.
+    std::vector<std::string> parts;
+    for (int c = 0; c < nChannels; ++c)
+    {
+        if (!isNumerical(c)) continue;
+        const std::string p = powerOf(channelNames()[static_cast<std::size_t>(c)]);
+        const std::size_t i = s.index(p);
+        if (std::any_of(s.rows.begin(), s.rows.end(), [&](const std::vector<double>& r) { return r[i] != 0; }))
+            parts.push_back(p);
+    }
+    const std::vector<double> D = dissipationRate(s);
+    const bool hasAcceleration = !acceleration.values.empty();
+
+    const fs::path data = dir / "budgetSeries.dat";
+    {
+        std::ofstream os(data);
+        if (!os) throw IOError(data.string(), 0, "", "cannot open for writing");
+        os << std::setprecision(10);
+        os << "# time\tdE\tWext\t-WV\t-WVturb\t-WN\tresidual\tD\t-PV\t-PVturb\t-PN";
+        for (const auto& p : parts) os << "\t-" << p;
+        if (hasAcceleration) os << "\ta";
+        os << "\n";
+        const std::size_t iWext = s.index("Wext"), iRes = s.index("residual");
+        for (std::size_t k = 0; k < s.size(); ++k)
+        {
+            const auto& r = s.rows[k];
+            os << r[0] << "\t" << r[iEM] + r[iEC] - E0 << "\t" << r[iWext] - first[iWext];
+            for (const auto& w : works) os << "\t" << -(r[s.index(w)] - first[s.index(w)]);
+            os << "\t" << r[iRes] << "\t" << D[k];
+            for (const auto& p : powers) os << "\t" << -r[s.index(p)];
+            for (const auto& p : parts) os << "\t" << -r[s.index(p)];
+            if (hasAcceleration)
+            {
+                const double a = acceleration.values[k];
+                if (std::isnan(a)) os << "\tNaN";
+                else os << "\t" << a;
+            }
+            os << "\n";
+        }
+        if (!os) throw IOError(data.string(), 0, "", "write failed");
+    }
+
+    const fs::path script = dir / "budget.gp";
+    std::ofstream gp(script);
+    if (!gp) throw IOError(script.string(), 0, "", "cannot open for writing");
+    gp << std::setprecision(10);
+    gp << "# sloshSPH energyBudget: the energy budget plots of this folder (generated; run `gnuplot budget.gp` here).\n"
+       << "#   -P_ext + dE_M/dt + dE_C/dt = P_V + P_V^turb + P_N\n"
+       << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
+       << "    set terminal pngcairo size 1280,760 enhanced font \"Sans,12\"\n"
+       << "} else {\n"
+       << "    set terminal png size 1280,760\n"
+       << "}\n"
+       << "series = \"budgetSeries.dat\"\n"
+       << "set datafile missing \"NaN\"\n"
+       << "set grid\n"
+       << "set key outside right top\n"
+       << "set xlabel \"t [s]\"\n"
+       << "set xrange [" << s.rows.front()[0] << ":" << s.rows.back()[0] << "]\n";
+    // The impact events, shaded behind the curves of both plots.
+    int object = 1;
+    for (const ImpactEvent& ev : events.events)
+        gp << "set object " << object++ << " rect from first " << ev.start << ", graph 0 to first " << ev.end
+           << ", graph 1 behind fillcolor rgb \"#e8e8e8\" fillstyle solid noborder\n";
+
+    gp << "\nset output \"budget.png\"\n"
+       << "set title \"Energy budget (shaded: impact events)\"\n"
+       << "set ylabel \"energy [J] (J/m in 2D)\"\n"
+       << "plot series using 1:2 with lines lw 3 lc rgb \"black\" title \"E_M + E_C - E_{M0} - E_{C0}\", \\\n"
+       << "     series using 1:3 with lines lw 2 lc rgb \"#1f77b4\" title \"W_{ext}\", \\\n"
+       << "     series using 1:4 with lines lw 2 lc rgb \"#d62728\" title \"" << plotTitle("WV") << "\", \\\n"
+       << "     series using 1:5 with lines lw 2 lc rgb \"#ff7f0e\" title \"" << plotTitle("WVturb") << "\", \\\n"
+       << "     series using 1:6 with lines lw 2 lc rgb \"#2ca02c\" title \"" << plotTitle("WN") << "\", \\\n"
+       << "     series using 1:7 with lines lw 2 dt 2 lc rgb \"#7f7f7f\" title \"residual\"\n";
+
+    gp << "\nset output \"dissipation.png\"\n"
+       << "set title \"Dissipation rates (shaded: impact events, D = -(P_V + P_V^{turb} + P_N) above "
+       << 100 * events.fraction << " % of its maximum)\"\n"
+       << "set ylabel \"power [W] (W/m in 2D)\"\n";
+    if (hasAcceleration)
+        gp << "set ytics nomirror\n"
+           << "set y2tics\n"
+           << "set y2label \"" << acceleration.label << "\"\n";
+    const char* colours[] = {"#d62728", "#ff7f0e", "#2ca02c"};
+    const char* partColours[] = {"#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
+    gp << "plot";
+    int column = 9;
+    for (std::size_t k = 0; k < powers.size(); ++k, ++column)
+        gp << (k ? ", \\\n    " : " ") << "series using 1:" << column << " with lines lw 2 lc rgb \""
+           << colours[k] << "\" title \"" << plotTitle(powers[k]) << "\"";
+    for (std::size_t k = 0; k < parts.size(); ++k, ++column)
+        gp << ", \\\n    series using 1:" << column << " with lines lw 1 dt 2 lc rgb \"" << partColours[k % 5] << "\" title \""
+           << plotTitle(parts[k]) << "\"";
+    gp << ", \\\n    " << events.threshold << " with lines lw 1 dt 3 lc rgb \"#7f7f7f\" title \"threshold\"";
+    if (hasAcceleration)
+        gp << ", \\\n    series using 1:" << column << " axes x1y2 with lines lw 2 lc rgb \"#1f77b4\" title \""
+           << acceleration.label << "\"";
+    gp << "\n";
+    if (!gp) throw IOError(script.string(), 0, "", "write failed");
+}
+
+GnuplotResult runGnuplot(const fs::path& dir)
+{
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return GnuplotResult::missing;
+    const std::string command = "cd " + shellQuote(dir.string()) + " && gnuplot budget.gp";
+    return std::system(command.c_str()) == 0 ? GnuplotResult::done : GnuplotResult::failed;
+}
+
+} // namespace sph

@@ -1,0 +1,192 @@
+// sphFlow as a user runs it: restart bit-exactness, thread-count independence, stopAt writeNow on a
+// running case, and the errors bad dictionaries get.
+#include "dictionary.H"
+#include "fieldIO.H"
+#include "timeFolders.H"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::string bin = SLOSHSPH_BIN_DIR;
+
+std::string readFile(const fs::path& p)
+{
+    std::ifstream is(p, std::ios::binary);
+    std::stringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text)
+{
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << "FoamFile { version 2.0; format ascii; class dictionary; object " << p.filename().string()
+                     << "; }\n" << text;
+}
+
+// Runs a command; returns its exit status. Output goes to `log`.
+int run(const std::string& command, const fs::path& log)
+{
+    const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string controlDict(double endTime, const std::string& extra = "")
+{
+    std::ostringstream os;
+    os << "application sphFlow; startFrom latestTime; startTime 0; stopAt endTime; endTime " << endTime
+       << "; deltaT 1e-4; writeControl adjustableRunTime; writeInterval 0.02; writeFormat binary;"
+          " writePrecision 17; timeFormat general; timePrecision 6; maxCFL 1; logInterval 50;\n"
+          "functions { energy { type energy; } }\n" << extra;
+    return os.str();
+}
+
+// A small tank with a meniscus (so the flow is not at rest) and the full deltaALESPH model.
+fs::path makeCase(const std::string& name, double endTime)
+{
+    const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testSphFlow_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    writeFile(dir / "system/blockParticlesDict",
+              "dimension 2; dx 0.004;\n"
+              "tank { min (0 0 0); max (0.08 0.08 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+              "regions { water { type box; min (0 0 0); max (0.08 0.04 0); meniscus { height 8 [mm]; width 12 [mm]; } } }\n");
+    writeFile(dir / "constant/transportProperties", "rho0 1000; nu 1e-6; c0 10;\n");
+    writeFile(dir / "constant/g", "value (0 -9.81 0);\n");
+    writeFile(dir / "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/deltaALESPH\"\nparticleShifting { Uref 0.6; }\n");
+    writeFile(dir / "system/controlDict", controlDict(endTime));
+    EXPECT_EQ(run(bin + "/blockParticles -case " + dir.string(), dir / "log.blockParticles"), 0);
+    return dir;
+}
+
+void expectSameFields(const fs::path& a, const fs::path& b)
+{
+    for (const char* field : {"positions", "U", "rho", "p", "m", "id"})
+    {
+        const std::string fa = readFile(a / field), fb = readFile(b / field);
+        ASSERT_FALSE(fa.empty()) << (a / field);
+        // Bit-exact: the binary files, headers and all, are identical.
+        EXPECT_TRUE(fa == fb) << field << " differs between " << a << " and " << b;
+    }
+}
+
+TEST(SphFlow, RestartIsBitExact)
+{
+    const fs::path whole = makeCase("whole", 0.06);
+    ASSERT_EQ(run(bin + "/sphFlow -case " + whole.string(), whole / "log.sphFlow"), 0) << readFile(whole / "log.sphFlow");
+
+    const fs::path split = makeCase("split", 0.04);
+    ASSERT_EQ(run(bin + "/sphFlow -case " + split.string(), split / "log.sphFlow"), 0);
+    writeFile(split / "system/controlDict", controlDict(0.06));
+    ASSERT_EQ(run(bin + "/sphFlow -case " + split.string(), split / "log.sphFlow.restart"), 0)
+        << readFile(split / "log.sphFlow.restart");
+    expectSameFields(whole / "0.06/fluid", split / "0.06/fluid");
+    // The integrated works continue across the restart: the same uniform/time, energies and all.
+    EXPECT_EQ(readFile(whole / "0.06/uniform/time"), readFile(split / "0.06/uniform/time"));
+    // A restart opens its own postProcessing folder.
+    EXPECT_TRUE(fs::exists(split / "postProcessing/energy/0/energy.dat"));
+    EXPECT_TRUE(fs::exists(split / "postProcessing/energy/0.04/energy.dat"));
+    fs::remove_all(whole);
+    fs::remove_all(split);
+}
+
+TEST(SphFlow, ResultsDoNotDependOnTheThreadCount)
+{
+    const fs::path one = makeCase("threads1", 0.04);
+    const fs::path two = makeCase("threads2", 0.04);
+    // Passive waiting: the two threads must not spin against other tests on a loaded machine.
+    ASSERT_EQ(run("OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1 " + bin + "/sphFlow -case " + one.string(), one / "log.sphFlow"), 0);
+    ASSERT_EQ(run("OMP_WAIT_POLICY=passive OMP_NUM_THREADS=2 " + bin + "/sphFlow -case " + two.string(), two / "log.sphFlow"), 0);
+    // Every particle gathers its sums in a fixed order and reductions run over fixed chunks, so the
+    // results are identical, not merely close.
+    expectSameFields(one / "0.04/fluid", two / "0.04/fluid");
+    fs::remove_all(one);
+    fs::remove_all(two);
+}
+
+TEST(SphFlow, StopAtWriteNowWritesAndStops)
+{
+    const fs::path dir = makeCase("writeNow", 100.0);
+    const std::string command = bin + "/sphFlow -case " + dir.string() + " > " + (dir / "log.sphFlow").string() + " 2>&1";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+    {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait for the first write, then ask the running case to stop, as a user edits its controlDict.
+    for (int k = 0; k < 600 && !fs::exists(dir / "0.02"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(fs::exists(dir / "0.02"));
+    writeFile(dir / "system/controlDict", controlDict(100.0).replace(controlDict(100.0).find("stopAt endTime"), 14, "stopAt writeNow"));
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << readFile(dir / "log.sphFlow");
+    const auto times = sph::listTimes(dir);
+    ASSERT_GE(times.size(), 2u);
+    // The last folder is the time it stopped at, written completely, well before the end time.
+    EXPECT_LT(times.back().value, 100.0);
+    const auto sets = sph::readTimeFolder(dir, times.back().name);
+    ASSERT_EQ(sets.size(), 1u);
+    EXPECT_EQ(sets[0].size(), sph::readTimeFolder(dir, "0")[0].size());
+    EXPECT_NE(readFile(dir / "log.sphFlow").find("stopAt writeNow"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+// Each bad value: non-zero exit and an error naming the file and the keyword.
+struct BadInput
+{
+    std::string name, file, text, expectInMessage;
+};
+
+class SphFlowBadInput : public ::testing::TestWithParam<BadInput>
+{
+};
+
+TEST_P(SphFlowBadInput, ErrorNamesFileAndKeyword)
+{
+    const BadInput b = GetParam();
+    const fs::path dir = makeCase("bad_" + b.name, 0.01);
+    writeFile(dir / b.file, b.text);
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find("FATAL"), std::string::npos) << log;
+    EXPECT_NE(log.find(fs::path(b.file).filename().string()), std::string::npos) << log;
+    EXPECT_NE(log.find(b.expectInMessage), std::string::npos) << log;
+    fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Dictionaries, SphFlowBadInput,
+    ::testing::Values(
+        BadInput{"viscosityType", "system/sphSchemes",
+                 "#includeEtc \"caseDicts/sphSchemes/deltaSPH\"\nviscosity { type laminarr; }\n", "laminar"},
+        BadInput{"misspelledTerm", "system/sphSchemes",
+                 "#includeEtc \"caseDicts/sphSchemes/deltaSPH\"\ndensityDifusion { type none; }\n", "densityDiffusion"},
+        BadInput{"missingUref", "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/deltaALESPH\"\n", "Uref"},
+        BadInput{"ticWithoutSurface", "system/sphSchemes",
+                 "#includeEtc \"caseDicts/sphSchemes/deltaSPH\"\npressureGradient { type tensileControl; }\n", "freeSurface"},
+        BadInput{"endTimeTypo", "system/controlDict", controlDict(0.01, "endTimee 2;\n"), "endTime"},
+        BadInput{"writeControl", "system/controlDict",
+                 "application sphFlow; endTime 0.1; deltaT 1e-4; writeControl sometimes; writeInterval 0.05;\n", "adjustableRunTime"},
+        BadInput{"negativeSpeedOfSound", "constant/transportProperties", "rho0 1000; nu 1e-6; c0 -10;\n", "c0"},
+        BadInput{"frame", "constant/motionProperties", "frame moving; motion { type none; }\n", "inertial"},
+        BadInput{"heaveWithoutOmega", "constant/motionProperties",
+                 "frame tank; motion { type slowdHeave; a0 58.86; lambda -2; }\n", "omega"}),
+    [](const auto& info) { return info.param.name; });
+
+} // namespace
