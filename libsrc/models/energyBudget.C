@@ -293,7 +293,8 @@ EnergyBudget computeEnergyBudget(const EnergySeries& s)
     b.wextEnd = last[iWext] - first[iWext];
     b.dEM = last[iEM] - first[iEM];
     b.dEC = last[iEC] - first[iEC];
-    b.dissipatedTotal = -((last[iWV] - first[iWV]) + (last[iWVturb] - first[iWVturb]) + (last[iWN] - first[iWN]));
+    // first - last rather than -(last - first): a channel that is off shows 0, not -0.
+    b.dissipatedTotal = (first[iWV] - last[iWV]) + (first[iWVturb] - last[iWVturb]) + (first[iWN] - last[iWN]);
     const double E0 = first[iEM] + first[iEC];
     for (const auto& r : s.rows)
     {
@@ -310,7 +311,7 @@ EnergyBudget computeEnergyBudget(const EnergySeries& s)
         const std::size_t c = s.index(name);
         ChannelShare ch;
         ch.name = name;
-        ch.dissipated = -(last[c] - first[c]);
+        ch.dissipated = first[c] - last[c];
         ch.share = b.dissipatedTotal != 0 ? ch.dissipated / b.dissipatedTotal : notANumber;
         b.channels.push_back(ch);
     }
@@ -412,10 +413,10 @@ ImpactEvents findImpactEvents(const EnergySeries& s, double fraction, const Ener
         ev.peakRate = D[peak];
         ev.peakTime = peakTime(peak);
         for (const auto& name : dissipationChannels())
-            ev.dissipated.push_back(-(workAt(s, name, ev.end) - workAt(s, name, ev.start)));
-        ev.total = -((workAt(s, "WV", ev.end) - workAt(s, "WV", ev.start))
-                     + (workAt(s, "WVturb", ev.end) - workAt(s, "WVturb", ev.start))
-                     + (workAt(s, "WN", ev.end) - workAt(s, "WN", ev.start)));
+            ev.dissipated.push_back(workAt(s, name, ev.start) - workAt(s, name, ev.end));
+        ev.total = (workAt(s, "WV", ev.start) - workAt(s, "WV", ev.end))
+                   + (workAt(s, "WVturb", ev.start) - workAt(s, "WVturb", ev.end))
+                   + (workAt(s, "WN", ev.start) - workAt(s, "WN", ev.end));
         ev.share = budget.dissipatedTotal != 0 ? ev.total / budget.dissipatedTotal : notANumber;
         result.share += ev.share;
         result.events.push_back(ev);
@@ -441,7 +442,8 @@ void printEnergyBudget(std::ostream& os, const EnergyBudget& b)
     os << "External work\n";
     line("Wext(end)", b.wextEnd, "put in by the tank motion");
     line("max|Wext|", b.wextMaxAbs, "over time");
-    os << "\nDissipated (-W at the end)" << std::setw(22) << "share\n";
+    os << "\n" << std::left << std::setw(40) << "Dissipated (-W at the end)" << std::right << std::setw(10) << "share"
+       << "\n";
     for (const auto& ch : b.channels)
     {
         const bool sum = ch.name == "WN";
@@ -478,17 +480,23 @@ void printImpactEvents(std::ostream& os, const ImpactEvents& e)
     else
     {
         os << "    " << std::setw(3) << "#" << std::setw(12) << "start" << std::setw(12) << "end" << std::setw(12)
-           << "peak" << std::setw(13) << "D(peak)" << std::setw(13) << "dissipated" << std::setw(10) << "share";
-        for (const auto& name : dissipationChannels()) os << std::setw(15) << name;
-        os << "\n";
+           << "peak" << std::setw(13) << "D(peak)" << std::setw(13) << "dissipated" << std::setw(10) << "share\n";
         for (std::size_t k = 0; k < e.events.size(); ++k)
         {
             const ImpactEvent& ev = e.events[k];
             os << "    " << std::setw(3) << k + 1 << std::setw(12) << ev.start << std::setw(12) << ev.end
                << std::setw(12) << ev.peakTime << std::setw(13) << ev.peakRate << std::setw(13) << ev.total
-               << std::setw(10) << percent(ev.share);
-            for (double d : ev.dissipated) os << std::setw(15) << d;
-            os << (ev.truncated ? "  (cut by the start or end of the output)" : "") << "\n";
+               << std::setw(10) << percent(ev.share)
+               << (ev.truncated ? "  (cut by the start or the end of the output)" : "") << "\n";
+        }
+        os << "\n    dissipated per channel\n    " << std::setw(3) << "#";
+        for (const auto& name : dissipationChannels()) os << std::setw(14) << name;
+        os << "\n";
+        for (std::size_t k = 0; k < e.events.size(); ++k)
+        {
+            os << "    " << std::setw(3) << k + 1;
+            for (double d : e.events[k].dissipated) os << std::setw(14) << d;
+            os << "\n";
         }
         os << "    all events: " << percent(e.share) << " of the dissipation\n";
     }
@@ -639,8 +647,8 @@ void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const Impa
        << "set datafile missing \"NaN\"\n"
        << "set grid\n"
        << "set key outside right top\n"
-       << "set xlabel \"t [s]\"\n"
-       << "set xrange [" << s.rows.front()[0] << ":" << s.rows.back()[0] << "]\n";
+       << "set xlabel \"t [s]\"\n";
+    if (s.size() > 1) gp << "set xrange [" << s.rows.front()[0] << ":" << s.rows.back()[0] << "]\n";
     // The impact events, shaded behind the curves of both plots.
     int object = 1;
     for (const ImpactEvent& ev : events.events)
@@ -667,13 +675,13 @@ void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const Impa
            << "set y2label \"" << acceleration.label << "\"\n";
     const char* colours[] = {"#d62728", "#ff7f0e", "#2ca02c"};
     const char* partColours[] = {"#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
-    gp << "plot";
+    gp << "plot series using 1:8 with lines lw 3 lc rgb \"black\" title \"D = -(P_V + P_V^{turb} + P_N)\"";
     int column = 9;
     for (std::size_t k = 0; k < powers.size(); ++k, ++column)
-        gp << (k ? ", \\\n    " : " ") << "series using 1:" << column << " with lines lw 2 lc rgb \""
+        gp << ", \\\n    series using 1:" << column << " with lines lw 2 lc rgb \""
            << colours[k] << "\" title \"" << plotTitle(powers[k]) << "\"";
     for (std::size_t k = 0; k < parts.size(); ++k, ++column)
-        gp << ", \\\n    series using 1:" << column << " with lines lw 1 dt 2 lc rgb \"" << partColours[k % 5] << "\" title \""
+        gp << ", \\\n    series using 1:" << column << " with lines lw 1.5 dt 2 lc rgb \"" << partColours[k % 5] << "\" title \""
            << plotTitle(parts[k]) << "\"";
     gp << ", \\\n    " << events.threshold << " with lines lw 1 dt 3 lc rgb \"#7f7f7f\" title \"threshold\"";
     if (hasAcceleration)

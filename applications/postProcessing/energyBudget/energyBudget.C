@@ -33,7 +33,7 @@ int energyBudget(int argc, char** argv)
                          false);
     app.options().add_options()
         ("function", po::value<std::string>()->default_value("energy"), "name of the energy function object")
-        ("threshold", po::value<double>()->default_value(0.1),
+        ("threshold", po::value<double>()->default_value(0.1, "0.1"),
          "impact events: where the dissipation rate exceeds this fraction of its maximum (0 < f < 1)");
     if (!app.parse(argc, argv)) return 0;
 
@@ -49,7 +49,8 @@ int energyBudget(int argc, char** argv)
     {
         std::cout << "    " << fs::relative(source.file, app.casePath()).generic_string() << ": " << source.rows
                   << " rows, t = " << source.tFirst << " .. " << source.tLast;
-        if (source.replaced) std::cout << " (replaces " << source.replaced << " rows of the run before)";
+        if (source.replaced)
+            std::cout << " (replaces " << source.replaced << (source.replaced == 1 ? " row" : " rows") << " of the run before)";
         std::cout << "\n";
     }
     std::cout << "    merged: " << series.size() << " rows\n";

@@ -3,6 +3,7 @@
 #include "application.H"
 #include "blockParticles.H"
 #include "caseProperties.H"
+#include "tankMotion.H"
 #include "timeFolders.H"
 
 #include <filesystem>
@@ -26,7 +27,22 @@ int main(int argc, char** argv)
 
         const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::read(dictFile));
         const TransportProperties transport = readTransportProperties(caseDir);
-        const vector g = spec.hydrostatic ? readGravity(caseDir) : vector::Zero();
+        // The fluid starts in equilibrium with what it feels at t = 0: gravity less the tank's initial
+        // acceleration (constant/motionProperties, if any). A heave law with a(0) != 0 would otherwise
+        // start with an acoustic shock of the whole column.
+        vector g = vector::Zero();
+        if (spec.hydrostatic)
+        {
+            g = readGravity(caseDir);
+            const MotionProperties motion = readMotionProperties(caseDir, g);
+            const vector a0 = motion.motion.acceleration(0.0) * motion.motion.direction();
+            if (a0.norm() > 0)
+            {
+                std::cout << "Hydrostatic initial state for the body force at t = 0, g - a(0) = (" << (g - a0).transpose()
+                          << ")\n";
+                g -= a0;
+            }
+        }
         const BlockParticlesResult result = generateParticles(spec, transport, g);
         const ParticleSet& fluid = result.fluid;
         if (fluid.size() == 0) throw IOError(dictFile.string(), 0, "regions", "the fluid regions hold no lattice point");
@@ -66,8 +82,8 @@ int main(int argc, char** argv)
                       << result.regionCounts[r] * std::pow(spec.tank.dx, spec.tank.dimension) << "\n";
         }
         std::cout << "    bounding box of particle centres: (" << lo.transpose() << ") (" << hi.transpose() << ")\n"
-                  << "    total mass: " << std::setprecision(10) << mass << " (per unit "
-                  << (spec.tank.dimension == 2 ? "depth" : "volume") << ")\n"
+                  << "    total mass: " << std::setprecision(10) << mass << (spec.tank.dimension == 2 ? " (per unit depth)" : "")
+                  << "\n"
                   << "    max initial pressure: " << pMax << "\n"
                   << "Written " << (caseDir / "0" / fluid.name()).string() << " and constant/tank\n";
         return app.end();

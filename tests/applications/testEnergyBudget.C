@@ -1,0 +1,470 @@
+// energyBudget: the analysis functions (energyBudget.H) on synthetic energy.dat files with known works,
+// split over restart folders that overlap, and the program itself.
+//
+// The synthetic run (0 <= t <= 12 s, rows every h = 0.01 s): two impacts, Gaussians in time,
+//   PV     = -(g1 + g2),            g_k = A_k N(t; mu_k, s_k), N the normal density
+//   PVturb = -cTurb g1              (turbulence in the first impact only)
+//   PN     = -cDiff (g1 + g2) - b   (density diffusion and a constant shifting background)
+//   Pext   = P0,   residual = r0 sin(pi t / T),   EC = 0.05 (1 - cos t),
+//   EM     = EM0 + Wext + WV + WVturb + WN + residual - EC (so that the file's residual is the true one),
+// and every work is the exact integral of its power (normal CDFs), so the expected numbers are closed forms.
+#include "dictionary.H"
+#include "energyBudget.H"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::string program = std::string(SLOSHSPH_BIN_DIR) + "/energyBudget";
+
+const char* const header = "# time\tEK\tEP\tEC\tEM\tWext\tWV\tWVturb\tWN_diffusion\tWN_shifting\tWN_tensile\t"
+                           "WN_artificial\tWN_wall\tWN\tresidual\tPext\tPV\tPVturb\tPN_diffusion\tPN_shifting\t"
+                           "PN_tensile\tPN_artificial\tPN_wall\tPN";
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double T = 12, h = 0.01;
+constexpr double A1 = 2, mu1 = 3, s1 = 0.3;  // first impact: sharp
+constexpr double A2 = 3, mu2 = 8, s2 = 0.5;  // second impact: wider, lower peak
+constexpr double cTurb = 0.5, cDiff = 0.25, b = 0.02, r0 = 1e-3, EM0 = 10;
+
+double density(double t, double mu, double s) { return std::exp(-0.5 * (t - mu) * (t - mu) / (s * s)) / (s * std::sqrt(2 * pi)); }
+double cdf(double t, double mu, double s) { return 0.5 * std::erfc(-(t - mu) / (s * std::sqrt(2.0))); }
+
+struct Model
+{
+    double P0 = 0.5;  // constant external power
+
+    double g1(double t) const { return A1 * density(t, mu1, s1); }
+    double g2(double t) const { return A2 * density(t, mu2, s2); }
+    // Cumulative from t = 0, so that every work starts at exactly 0.
+    double G1(double t) const { return A1 * (cdf(t, mu1, s1) - cdf(0, mu1, s1)); }
+    double G2(double t) const { return A2 * (cdf(t, mu2, s2) - cdf(0, mu2, s2)); }
+
+    // The dissipated energy of each channel up to t (-W), in dissipationChannels() order.
+    std::vector<double> dissipated(double t) const
+    {
+        const double G = G1(t) + G2(t);
+        return {G, cTurb * G1(t), cDiff * G, b * t, 0, 0, 0, cDiff * G + b * t};
+    }
+    double rate(double t) const { return (1 + cTurb + cDiff) * g1(t) + (1 + cDiff) * g2(t) + b; }  // D(t)
+    double residual(double t) const { return r0 * std::sin(pi * t / T); }
+    double EC(double t) const { return 0.05 * (1 - std::cos(t)); }
+    double energyChange(double t) const  // EM + EC - EM0 - EC0
+    {
+        const auto d = dissipated(t);
+        return P0 * t - (d[0] + d[1] + d[7]) + residual(t);
+    }
+
+    // One row as the function object writes it; `stale` spoils it (rows a restart must replace).
+    std::string row(double t, bool stale = false) const
+    {
+        const auto d = dissipated(t);
+        const double WV = -d[0] - (stale ? 100 : 0), WVturb = -d[1], WNd = -d[2], WNs = -d[3], WN = WNd + WNs;
+        const double PV = -(g1(t) + g2(t)) - (stale ? 100 : 0), PVturb = -cTurb * g1(t);
+        const double PNd = -cDiff * (g1(t) + g2(t)), PNs = -b, PN = PNd + PNs;
+        const double EC = this->EC(t);
+        const double EM = EM0 + P0 * t + WV + WVturb + WN + residual(t) - EC;
+        const double EK = 1 + 0.1 * std::sin(t);
+        std::ostringstream os;
+        os << std::setprecision(15);
+        const std::vector<double> v{t,  EK,   EM - EK, EC, EM, P0 * t, WV, WVturb, WNd, WNs, 0,   0, 0,
+                                    WN, residual(t), P0, PV, PVturb, PNd, PNs, 0, 0, 0, PN};
+        for (std::size_t k = 0; k < v.size(); ++k) os << (k ? "\t" : "") << v[k];
+        return os.str();
+    }
+
+    // energy.dat for rows i0 .. i1 (t = i h); rows from `staleFrom` on are spoiled.
+    std::string file(int i0, int i1, int staleFrom = 1 << 30) const
+    {
+        std::string text = std::string(header) + "\n";
+        for (int i = i0; i <= i1; ++i) text += row(i * h, i >= staleFrom) + "\n";
+        return text;
+    }
+};
+
+// Where D(t) = threshold next to the peak at mu, on the side `sign` (bisection on the closed form).
+double crossing(const Model& m, double threshold, double mu, double sign)
+{
+    double inside = mu, outside = mu + sign * 3;
+    for (int k = 0; k < 200; ++k)
+    {
+        const double mid = 0.5 * (inside + outside);
+        (m.rate(mid) > threshold ? inside : outside) = mid;
+    }
+    return 0.5 * (inside + outside);
+}
+
+std::string read(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+class EnergyBudgetTest : public ::testing::Test
+{
+protected:
+    fs::path case_;
+    Model model_;
+
+    void SetUp() override
+    {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        case_ = fs::temp_directory_path() / ("sloshSPH-testEnergyBudget-" + std::to_string(::getpid()) + "-" + info->name());
+        fs::remove_all(case_);
+        fs::create_directories(case_);
+    }
+
+    void TearDown() override { fs::remove_all(case_); }
+
+    fs::path write(const fs::path& relative, const std::string& text) const
+    {
+        const fs::path file = case_ / relative;
+        fs::create_directories(file.parent_path());
+        std::ofstream(file, std::ios::binary) << text;
+        return file;
+    }
+
+    // Three runs: 0 -> 5.5 (the last 51 rows re-run by the restart from 5), 5 -> 10 and 10 -> 12 (first row
+    // repeating the time where the run before stopped). Lexically "10" sorts before "5": numerical sort only.
+    void writeRestartedRun(const std::string& function = "energy") const
+    {
+        const fs::path dir = fs::path("postProcessing") / function;
+        write(dir / "0/energy.dat", model_.file(0, 550, 500));
+        write(dir / "5/energy.dat", model_.file(500, 1000));
+        write(dir / "10/energy.dat", model_.file(1000, 1200));
+        fs::create_directories(case_ / dir / "notATime");  // ignored
+    }
+
+    struct Result
+    {
+        int status = -1;
+        std::string out, err;
+    };
+
+    Result run(const std::string& arguments) const
+    {
+        const fs::path out = case_ / "stdout", err = case_ / "stderr";
+        const std::string command = program + " -case " + case_.string() + " " + arguments + " > " + out.string()
+                                    + " 2> " + err.string();
+        const int status = std::system(command.c_str());
+        Result r;
+        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = read(out);
+        r.err = read(err);
+        return r;
+    }
+};
+
+// name -> value of budget.csv
+std::map<std::string, double> readBudgetCsv(const fs::path& file)
+{
+    std::map<std::string, double> values;
+    std::istringstream in(read(file));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line))
+    {
+        const std::size_t c1 = line.find(','), c2 = line.find(',', c1 + 1);
+        values[line.substr(0, c1)] = std::atof(line.substr(c1 + 1, c2 - c1 - 1).c_str());
+    }
+    return values;
+}
+
+} // namespace
+
+TEST_F(EnergyBudgetTest, MergesRestartFoldersInNumericalOrder)
+{
+    writeRestartedRun();
+    const sph::EnergySeries s = sph::readEnergySeries(case_ / "postProcessing/energy");
+    ASSERT_EQ(s.sources.size(), 3u);
+    EXPECT_EQ(s.sources[0].file.parent_path().filename(), "0");
+    EXPECT_EQ(s.sources[1].file.parent_path().filename(), "5");
+    EXPECT_EQ(s.sources[2].file.parent_path().filename(), "10");
+    EXPECT_EQ(s.sources[1].replaced, 51u);  // 5.00 .. 5.50 of the first run
+    EXPECT_EQ(s.sources[2].replaced, 1u);   // the repeated row at 10
+    ASSERT_EQ(s.size(), 1201u);
+    for (std::size_t i = 0; i < s.size(); ++i) ASSERT_NEAR(s.time(i), i * h, 1e-12) << "row " << i;
+    // Every row, the overlaps included, is the later run's: none of the spoiled ones is left.
+    const std::vector<double> WV = s.column("WV");
+    for (std::size_t i = 0; i < s.size(); ++i) ASSERT_NEAR(WV[i], -model_.dissipated(i * h)[0], 1e-12) << "row " << i;
+    EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST_F(EnergyBudgetTest, MergeRule)
+{
+    // A later run replaces the earlier rows from its first time on, also when it starts at 0.
+    const fs::path a = write("a.dat", model_.file(0, 10)), b1 = write("b.dat", model_.file(4, 20));
+    sph::EnergySeries s = sph::readEnergyFile(a);
+    sph::mergeEnergySeries(s, sph::readEnergyFile(b1));
+    ASSERT_EQ(s.size(), 21u);
+    EXPECT_EQ(s.sources.back().replaced, 7u);
+    sph::mergeEnergySeries(s, sph::readEnergyFile(write("c.dat", model_.file(0, 3))));
+    EXPECT_EQ(s.size(), 4u);
+    EXPECT_EQ(s.sources.back().replaced, 21u);
+    // Different columns cannot be merged: one more column than the function object writes.
+    std::string other = model_.file(30, 31);
+    std::string extended;
+    std::istringstream lines(other);
+    for (std::string line; std::getline(lines, line);) extended += line + (line[0] == '#' ? "\textra" : "\t0") + "\n";
+    const sph::EnergySeries wider = sph::readEnergyFile(write("wider.dat", extended));
+    EXPECT_EQ(wider.columns.back(), "extra");
+    EXPECT_THROW(sph::mergeEnergySeries(s, wider), sph::IOError);
+}
+
+TEST_F(EnergyBudgetTest, BudgetTotalsAndShares)
+{
+    writeRestartedRun();
+    const sph::EnergySeries s = sph::readEnergySeries(case_ / "postProcessing/energy");
+    const sph::EnergyBudget budget = sph::computeEnergyBudget(s);
+    // Works are columns: the totals are the closed forms up to the 15 digits the rows were written with.
+    const double tol = 1e-11;
+    const std::vector<double> d = model_.dissipated(T);
+    const double total = d[0] + d[1] + d[7];
+    EXPECT_NEAR(total, 5 + 1 + 1.25 + 0.24, 1e-12);  // A1 + A2, cTurb A1, cDiff (A1 + A2), b T
+    EXPECT_DOUBLE_EQ(budget.tStart, 0);
+    EXPECT_DOUBLE_EQ(budget.tEnd, T);
+    EXPECT_NEAR(budget.wextEnd, model_.P0 * T, tol);
+    EXPECT_NEAR(budget.wextMaxAbs, model_.P0 * T, tol);
+    EXPECT_NEAR(budget.dissipatedTotal, total, tol);
+    ASSERT_EQ(budget.channels.size(), sph::dissipationChannels().size());
+    for (std::size_t c = 0; c < d.size(); ++c)
+    {
+        EXPECT_EQ(budget.channels[c].name, sph::dissipationChannels()[c]);
+        EXPECT_NEAR(budget.channels[c].dissipated, d[c], tol) << budget.channels[c].name;
+        EXPECT_NEAR(budget.channels[c].share, d[c] / total, tol) << budget.channels[c].name;
+    }
+    EXPECT_NEAR(budget.dEC, model_.EC(T), tol);
+    EXPECT_NEAR(budget.dEM, model_.energyChange(T) - model_.EC(T), tol);
+    // The residual peaks at T / 2, a row.
+    EXPECT_NEAR(budget.residualMaxAbs, r0, 1e-14);
+    EXPECT_NEAR(budget.residualMaxTime, T / 2, 1e-12);
+    EXPECT_EQ(budget.residualReference, "max|Wext|");
+    EXPECT_NEAR(budget.residualRelative, r0 / (model_.P0 * T), 1e-12);
+}
+
+TEST_F(EnergyBudgetTest, WithoutExternalWorkTheResidualIsRelativeToTheEnergyChange)
+{
+    model_.P0 = 0;
+    write("postProcessing/energy/0/energy.dat", model_.file(0, 1200));
+    const sph::EnergyBudget budget = sph::computeEnergyBudget(sph::readEnergySeries(case_ / "postProcessing/energy"));
+    EXPECT_EQ(budget.wextMaxAbs, 0);
+    EXPECT_EQ(budget.residualReference, "max|EM+EC-EM0-EC0|");
+    double maxChange = 0;
+    for (int i = 0; i <= 1200; ++i) maxChange = std::max(maxChange, std::abs(model_.energyChange(i * h)));
+    EXPECT_NEAR(budget.energyChangeMaxAbs, maxChange, 1e-11);
+    EXPECT_NEAR(budget.residualRelative, r0 / maxChange, 1e-12);
+}
+
+TEST_F(EnergyBudgetTest, FindsTheTwoImpactEvents)
+{
+    writeRestartedRun();
+    const sph::EnergySeries s = sph::readEnergySeries(case_ / "postProcessing/energy");
+    const sph::EnergyBudget budget = sph::computeEnergyBudget(s);
+    const sph::ImpactEvents e = sph::findImpactEvents(s, 0.1, budget);
+
+    // The largest rate is the first peak, a row.
+    EXPECT_NEAR(e.maxRate, model_.rate(mu1), 1e-12);
+    EXPECT_NEAR(e.maxRateTime, mu1, 1e-12);
+    const double threshold = 0.1 * model_.rate(mu1);
+    EXPECT_NEAR(e.threshold, threshold, 1e-12);
+    ASSERT_EQ(e.events.size(), 2u);
+
+    const double total = budget.dissipatedTotal;
+    double shareSum = 0;
+    const double mus[] = {mu1, mu2};
+    for (int k = 0; k < 2; ++k)
+    {
+        const sph::ImpactEvent& ev = e.events[static_cast<std::size_t>(k)];
+        SCOPED_TRACE("event " + std::to_string(k + 1));
+        const double t0 = crossing(model_, threshold, mus[k], -1), t1 = crossing(model_, threshold, mus[k], +1);
+        // The crossings are linear between rows: off by at most h^2/8 max|D''|/|D'| there, 7e-5 s for the
+        // sharper first impact (s = 0.3 s: D''/D = 40 /s^2, D'/D = -7.2 /s at 2.15 s from the peak).
+        EXPECT_NEAR(ev.start, t0, 1e-4);
+        EXPECT_NEAR(ev.end, t1, 1e-4);
+        // The peaks are rows and the Gaussians symmetric: the parabola's vertex is the row.
+        EXPECT_NEAR(ev.peakTime, mus[k], 1e-9);
+        EXPECT_NEAR(ev.peakRate, model_.rate(mus[k]), 1e-12);
+        EXPECT_FALSE(ev.truncated);
+        // Energies are differences of works at the bounds (Hermite between rows: O(h^4)), so their error is
+        // the bounds' error times the rate there: 7e-5 s x 0.47 W = 3.3e-5 J at most per bound.
+        const std::vector<double> d0 = model_.dissipated(t0), d1 = model_.dissipated(t1);
+        ASSERT_EQ(ev.dissipated.size(), d0.size());
+        for (std::size_t c = 0; c < d0.size(); ++c)
+            EXPECT_NEAR(ev.dissipated[c], d1[c] - d0[c], 1e-4) << sph::dissipationChannels()[c];
+        const double expected = (d1[0] + d1[1] + d1[7]) - (d0[0] + d0[1] + d0[7]);
+        EXPECT_NEAR(ev.total, expected, 1e-4);
+        EXPECT_NEAR(ev.share, expected / total, 2e-5);
+        shareSum += ev.share;
+    }
+    // The first impact alone is turbulent; the background b is dissipated between the events too.
+    EXPECT_GT(e.events[0].dissipated[1], 0.9);
+    EXPECT_LT(std::abs(e.events[1].dissipated[1]), 1e-6);
+    EXPECT_NEAR(e.share, shareSum, 1e-14);
+    EXPECT_LT(e.share, 1);
+
+    // A higher threshold narrows the events and keeps fewer of them.
+    // The second peak is 0.644 of the first.
+    const sph::ImpactEvents high = sph::findImpactEvents(s, 0.7, budget);
+    ASSERT_EQ(high.events.size(), 1u);
+    EXPECT_NEAR(high.events[0].peakTime, mu1, 1e-9);
+    EXPECT_THROW(sph::findImpactEvents(s, 1.5, budget), std::runtime_error);
+}
+
+TEST_F(EnergyBudgetTest, WorkAtInterpolatesWithThePowers)
+{
+    write("postProcessing/energy/0/energy.dat", model_.file(0, 1200));
+    const sph::EnergySeries s = sph::readEnergySeries(case_ / "postProcessing/energy");
+    // Between rows, where WV bends most (at the inflection of the first impact): Hermite is O(h^4).
+    for (double t : {mu1 - s1 + 0.0037, mu1 + 0.0051, 7.123})
+        EXPECT_NEAR(sph::workAt(s, "WV", t), -model_.dissipated(t)[0], 1e-7) << t;
+    EXPECT_DOUBLE_EQ(sph::workAt(s, "WV", -1), s.rows.front()[s.index("WV")]);  // clamped
+}
+
+TEST_F(EnergyBudgetTest, MalformedRowsAreIOErrorsNamingFileAndLine)
+{
+    // Line 1 header, lines 2-4 rows; line 5 misses its last column.
+    std::string text = model_.file(0, 2);
+    std::string bad = model_.row(3 * h);
+    bad.erase(bad.rfind('\t'));
+    fs::path file = write("postProcessing/energy/0/energy.dat", text + bad + "\n" + model_.row(4 * h) + "\n");
+    try
+    {
+        sph::readEnergySeries(case_ / "postProcessing/energy");
+        FAIL() << "no error on a short row";
+    }
+    catch (const sph::IOError& e)
+    {
+        EXPECT_EQ(fs::path(e.file()), file);
+        EXPECT_EQ(e.line(), 5);
+        EXPECT_NE(e.message().find("expected 24 columns"), std::string::npos) << e.what();
+    }
+
+    // Line 4: not a number in the WV column.
+    std::string row = model_.row(2 * h);
+    std::size_t at = 0;
+    for (int k = 0; k < 6; ++k) at = row.find('\t', at) + 1;
+    row.replace(at, row.find('\t', at) - at, "1.5abc");
+    file = write("postProcessing/energy/0/energy.dat", model_.file(0, 1) + row + "\n");
+    try
+    {
+        sph::readEnergySeries(case_ / "postProcessing/energy");
+        FAIL() << "no error on a field that is not a number";
+    }
+    catch (const sph::IOError& e)
+    {
+        EXPECT_EQ(e.line(), 4);
+        EXPECT_NE(e.message().find("(WV): '1.5abc' is not a finite number"), std::string::npos) << e.what();
+    }
+
+    // No header; a time that goes back; no folder at all.
+    write("postProcessing/energy/0/energy.dat", model_.row(0) + "\n");
+    EXPECT_THROW(sph::readEnergySeries(case_ / "postProcessing/energy"), sph::IOError);
+    write("postProcessing/energy/0/energy.dat", model_.file(5, 6) + model_.row(h) + "\n");
+    EXPECT_THROW(sph::readEnergySeries(case_ / "postProcessing/energy"), sph::IOError);
+    try
+    {
+        sph::readEnergySeries(case_ / "postProcessing/none");
+        FAIL() << "no error on a missing folder";
+    }
+    catch (const sph::IOError& e)
+    {
+        EXPECT_EQ(fs::path(e.file()), case_ / "postProcessing/none");
+    }
+}
+
+TEST_F(EnergyBudgetTest, ProgramWritesTheBudgetEventsAndPlots)
+{
+    ASSERT_TRUE(fs::exists(program)) << program << " is not built (cmake --build ... --target energyBudget)";
+    writeRestartedRun();
+    write("constant/g", "FoamFile { version 2.0; format ascii; class dictionary; object g; }\n"
+                        "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n");
+    write("constant/motionProperties", "FoamFile { version 2.0; format ascii; class dictionary; object motionProperties; }\n"
+                                       "frame tank;\nmotion { type slowdHeave; a0 58.86; lambda -0.2; omega 1.5; }\n");
+    const Result r = run("");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("Energy budget from t = 0 to 12"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("replaces 51 rows"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nEnd\n"), std::string::npos);
+
+    const fs::path dir = case_ / "postProcessing/energy";
+    const auto budget = readBudgetCsv(dir / "budget.csv");
+    const std::vector<double> d = model_.dissipated(T);
+    EXPECT_NEAR(budget.at("dissipated_total"), d[0] + d[1] + d[7], 1e-8);
+    EXPECT_NEAR(budget.at("dissipated_WN"), d[7], 1e-8);
+    EXPECT_NEAR(budget.at("Wext_end"), model_.P0 * T, 1e-8);
+    EXPECT_NEAR(budget.at("residual_relative"), r0 / (model_.P0 * T), 1e-12);
+
+    const std::string events = read(dir / "events.csv");
+    std::istringstream lines(events);
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(lines, line);) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 3u) << events;  // header and two events
+    EXPECT_EQ(rows[0].rfind("event,start,end,peakTime,peakRate,threshold,truncated,dissipated_WV", 0), 0u) << rows[0];
+    EXPECT_EQ(rows[1].rfind("1,", 0), 0u);
+
+    // The acceleration column is there (the case has a motion) and the script names both plots.
+    const std::string series = read(dir / "budgetSeries.dat");
+    EXPECT_NE(series.substr(0, series.find('\n')).find("\ta"), std::string::npos);
+    const std::string script = read(dir / "budget.gp");
+    EXPECT_NE(script.find("budget.png"), std::string::npos);
+    EXPECT_NE(script.find("axes x1y2"), std::string::npos);
+
+    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+    {
+        for (const char* png : {"budget.png", "dissipation.png"})
+        {
+            ASSERT_TRUE(fs::exists(dir / png)) << png << "\n" << r.err;
+            EXPECT_GT(fs::file_size(dir / png), 10000u) << png;
+            EXPECT_EQ(read(dir / png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+        }
+    }
+    else
+    {
+        EXPECT_NE(r.err.find("gnuplot not found"), std::string::npos) << r.err;
+    }
+}
+
+TEST_F(EnergyBudgetTest, ProgramOptionsAndErrors)
+{
+    ASSERT_TRUE(fs::exists(program)) << program << " is not built (cmake --build ... --target energyBudget)";
+    writeRestartedRun("sloshEnergy");
+    Result r = run("-function sloshEnergy -threshold 0.7");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(case_ / "postProcessing/sloshEnergy/events.csv"));
+    EXPECT_EQ(read(case_ / "postProcessing/sloshEnergy/events.csv").find("\n2,"), std::string::npos);  // one event
+
+    // No output of the function object: a FATAL IO ERROR naming the folder.
+    r = run("");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("FATAL IO ERROR"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find((case_ / "postProcessing/energy").string()), std::string::npos) << r.err;
+
+    // A malformed row: file and line.
+    const fs::path file = write("postProcessing/energy/0/energy.dat", model_.file(0, 2) + "0.03\t1\t2\n");
+    r = run("");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(file.string() + " at line 5"), std::string::npos) << r.err;
+
+    r = run("-threshold 0");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("-threshold"), std::string::npos) << r.err;
+}
