@@ -2,6 +2,7 @@
 # and its outputs are checked (tutorials/runTutorialTest). Needs the applications built first.
 set(sloshsph_tutorials
   hydrostaticTank
+  slowdHeave
 )
 
 # The tree holding etc/RunFunctions and platforms/bin, which the copied cases cannot find by path.

@@ -671,10 +671,12 @@ void FlowSolver<D>::checkState(const State& s, double t) const
         for (int a = 0; a < D; ++a)
         {
             if (tank.side(a, false) == BoundaryType::periodic) continue;
-            // A wall is crossed at its plane; an open side lets a splash go up to 50 support radii out.
-            const double openMargin = 50 * support_;
-            const double lo = tank.min[a] + offset[a] - (tank.side(a, false) == BoundaryType::open ? openMargin : 0.0);
-            const double hi = tank.max[a] + offset[a] + (tank.side(a, true) == BoundaryType::open ? openMargin : 0.0);
+            // A particle may stray up to half a spacing past a wall plane: it then has no ghost of its
+            // own, and its neighbours' ghosts push it back. Further out it has escaped. An open side
+            // lets a splash go up to 50 support radii out.
+            const double wallMargin = 0.5 * tank.dx, openMargin = 50 * support_;
+            const double lo = tank.min[a] + offset[a] - (tank.side(a, false) == BoundaryType::open ? openMargin : wallMargin);
+            const double hi = tank.max[a] + offset[a] + (tank.side(a, true) == BoundaryType::open ? openMargin : wallMargin);
             if (s.x[i][a] < lo || s.x[i][a] > hi)
             {
                 throw FlowFailure("a particle left the domain through " + tankSideNames()[2 * a + (s.x[i][a] > hi)] + ": "

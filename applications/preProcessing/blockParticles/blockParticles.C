@@ -6,6 +6,8 @@
 #include "tankMotion.H"
 #include "timeFolders.H"
 
+#include <Eigen/Geometry>
+
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -36,7 +38,12 @@ int main(int argc, char** argv)
             g = readGravity(caseDir);
             const MotionProperties motion = readMotionProperties(caseDir, g);
             const vector a0 = motion.motion.acceleration(0.0) * motion.motion.direction();
-            if (a0.norm() > 0)
+            if (a0.norm() > 0 && a0.cross(g).norm() > 1e-12 * a0.norm() * g.norm())
+            {
+                std::cout << "Warning: the tank's initial acceleration is not along gravity; the hydrostatic\n"
+                          << "    initial state is for gravity alone.\n";
+            }
+            else if (a0.norm() > 0)
             {
                 std::cout << "Hydrostatic initial state for the body force at t = 0, g - a(0) = (" << (g - a0).transpose()
                           << ")\n";

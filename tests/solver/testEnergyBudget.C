@@ -1,0 +1,231 @@
+// The energy budget (physics.md 3): closure of -P_ext + dE_M/dt + dE_C/dt = P_V + P_V^turb + P_N with
+// its residual shrinking like dt^4, the viscous decay of a standing wave against linear theory, the
+// signs of the dissipative channels, and frame invariance of the dissipation in a heaving tank.
+#include "energyFunctionObject.H"
+#include "solverTestCases.H"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace
+{
+
+using namespace sph;
+using sph::testing::boxTank;
+using sph::testing::latticeFluid;
+using sph::testing::makeSettings;
+using sph::testing::presetText;
+
+EnergyState energyOf(const FlowSolver<2>& s)
+{
+    const auto e = s.energies();
+    return EnergyState{e.EK, e.EP, e.EC};
+}
+
+double dissipated(const ChannelArray& w)
+{
+    double d = 0;
+    for (int c = 1; c < nChannels; ++c) d += w[c];
+    return d;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Standing wave (validation.md 2(b)): g = 1, rho0 = 1, tank L = 2 (one wavelength, k = pi), depth H = 1,
+// steepness eps = 0.1, Re = H sqrt(gH)/nu = 250. Linear velocity field, no elevation: all the wave's
+// energy E0 = eps^2 g H^2 lambda/16 = 1.25e-3 starts as kinetic energy. E(t) = E0 exp(-4 nu k^2 t).
+struct StandingWave
+{
+    static constexpr double L = 2, H = 1, g = 1, rho0 = 1, eps = 0.1, nu = 0.004, c0 = 15;
+    static constexpr double k = M_PI;
+    static double omega() { return std::sqrt(g * k * std::tanh(k * H)); }
+    static double period() { return 2 * M_PI / omega(); }
+    static double E0() { return eps * eps * g * H * H * L / 16; }
+
+    // h/dx = 3, not the presets' 2: at Re = 250 the viscous decay converges only with enough neighbours
+    // (Colagrossi et al. 2013; measured at H/dx = 25: rate 7 % low at h/dx = 2, 3.3 % at h/dx = 3, and
+    // still 11 % low at H/dx = 50 with h/dx = 2).
+    static constexpr double hByDx = 3;
+
+    static FlowSolver<2> make(int HbyDx, const std::string& schemes, double maxCFL)
+    {
+        const double dx = H / HbyDx;
+        const Tank tank = boxTank(2, dx, vector::Zero(), vector(L, 1.5 * H, 0), BoundaryType::wall);
+        const vector gravity(0, -g, 0);
+        ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(L, H, 0), rho0, c0, gravity);
+        const double Uk = eps * g * H * k / (2 * omega() * std::cosh(k * H));
+        auto& U = fluid.vectorField("U");
+        for (std::size_t i = 0; i < fluid.size(); ++i)
+        {
+            const vector& x = fluid.positions()[i];
+            // y measured from the bottom: cosh(k y), sinh(k y) are the linear theory's depth profiles.
+            U[i] = vector(Uk * std::sin(k * x[0]) * std::cosh(k * x[1]), -Uk * std::cos(k * x[0]) * std::sinh(k * x[1]), 0);
+        }
+        FlowSettings settings = makeSettings(tank, schemes + "\nhByDx " + std::to_string(hByDx) + ";\n", rho0, nu, c0, gravity);
+        settings.timeStep.maxCFL = maxCFL;
+        return FlowSolver<2>(settings, fluid);
+    }
+};
+
+struct WaveRun
+{
+    double decayRate;        // fitted d ln(E)/dt of the wave energy
+    double laminarShare;     // -WV over the energy lost
+    double maxResidual;      // max |residual| / E0
+    double maxPV, maxPNdiffusion, minPV;  // extreme powers (signs)
+};
+
+WaveRun runWave(int HbyDx, const std::string& schemes, double maxCFL, double periods)
+{
+    FlowSolver<2> solver = StandingWave::make(HbyDx, schemes, maxCFL);
+    const EnergyState E0 = energyOf(solver);
+    const double rest = E0.EP + E0.EC;  // the still water's energy: no elevation, hydrostatic density
+    const double endTime = periods * StandingWave::period();
+    double t = 0;
+    // Least-squares slope of ln(E_wave) against t.
+    double st = 0, sl = 0, stt = 0, stl = 0;
+    long n = 0;
+    WaveRun r{0, 0, 0, -HUGE_VAL, -HUGE_VAL, HUGE_VAL};
+    while (t < endTime - 1e-12)
+    {
+        t += solver.step(t, endTime - t);
+        const EnergyState E = energyOf(solver);
+        const double wave = E.EK + E.EP + E.EC - rest;
+        const double l = std::log(wave);
+        st += t; sl += l; stt += t * t; stl += t * l; ++n;
+        r.maxResidual = std::max(r.maxResidual, std::abs(EnergyFunctionObject::residual(E, E0, solver.works())) / StandingWave::E0());
+        r.maxPV = std::max(r.maxPV, solver.lastPowers()[int(Channel::viscous)]);
+        r.minPV = std::min(r.minPV, solver.lastPowers()[int(Channel::viscous)]);
+        r.maxPNdiffusion = std::max(r.maxPNdiffusion, solver.lastPowers()[int(Channel::densityDiffusion)]);
+    }
+    r.decayRate = (n * stl - st * sl) / (n * stt - st * st);
+    const EnergyState E = energyOf(solver);
+    const double lost = E0.EK - (E.EK + E.EP + E.EC - rest);
+    r.laminarShare = -solver.works()[int(Channel::viscous)] / lost;
+    std::cout << "H/dx " << HbyDx << ", CFL " << maxCFL << ": decay rate " << r.decayRate << " (theory "
+              << -4 * StandingWave::nu * StandingWave::k * StandingWave::k << "), laminar share " << r.laminarShare
+              << ", max |residual|/E0 " << r.maxResidual << ", PV in [" << r.minPV << ", " << r.maxPV << "], max PN_diffusion "
+              << r.maxPNdiffusion << "\n";
+    return r;
+}
+
+TEST(EnergyBudget, StandingWaveDecaysAtTheViscousRate)
+{
+    const WaveRun r = runWave(25, presetText("deltaSPH"), 1.0, 2.0);
+    const double theory = -4 * StandingWave::nu * StandingWave::k * StandingWave::k;
+    // The bound: within 5 % of linear theory's exp(-4 nu k^2 t).
+    EXPECT_NEAR(r.decayRate / theory, 1.0, 0.05);
+    // And the laminar channel accounts for the loss: measured 90 %, the rest numerical (density
+    // diffusion, walls). Bound: at least 85 %.
+    EXPECT_GT(r.laminarShare, 0.85);
+    EXPECT_LT(r.laminarShare, 1.05);
+    // Laminar dissipation is never positive (the pairwise form (K mu/2) sum F pi^2 r^2 V V <= 0, up to
+    // the ghosts' slightly asymmetric volumes: allowed a millionth of its largest magnitude).
+    EXPECT_LE(r.maxPV, 1e-6 * std::abs(r.minPV));
+}
+
+TEST(EnergyBudget, ResidualClosesAndConvergesLikeDtToTheFourth)
+{
+    // Fixed steps: the acoustic limit binds (maxCFL h/c0), so halving maxCFL halves dt.
+    const WaveRun coarse = runWave(20, presetText("deltaSPH"), 1.0, 0.5);
+    const WaveRun fine = runWave(20, presetText("deltaSPH"), 0.5, 0.5);
+    // The bounds: under 0.1 % of the energy put in (E0), and a factor 8 when dt halves
+    // (RK4's 16, less what the neighbour lists' switching between stages leaves).
+    EXPECT_LT(coarse.maxResidual, 1e-3);
+    EXPECT_GT(coarse.maxResidual / fine.maxResidual, 8.0);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------------
+// Frame invariance: the same tank run in its own frame (walls fixed, inertial body force) and in the
+// inertial frame (walls moving). The dissipative terms depend on velocity differences only, so the
+// dissipated energy must agree; Wext and EM differ by the frame's kinetic energy.
+struct FrameRun
+{
+    double dissipated, Wext, EM, residual;
+    ChannelArray works;
+};
+
+FrameRun runTankMotion(Frame frame, const TankMotion& motion, const std::string& schemes, double dx, double width,
+                       double height, double depth, double c0, double endTime)
+{
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(width, height, 0), BoundaryType::wall);
+    const vector gravity(0, -9.81, 0);
+    // In equilibrium with the body force at t = 0 when it acts along gravity, as blockParticles starts it.
+    const vector a0 = motion.acceleration(0) * motion.direction();
+    const vector f0 = a0.cross(gravity).norm() == 0 ? vector(gravity - a0) : gravity;
+    const ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(width, depth, 0), 1000, c0, f0);
+    FlowSettings settings = makeSettings(tank, schemes, 1000, 1e-6, c0, gravity);
+    settings.motion.frame = frame;
+    settings.motion.motion = motion;
+    FlowSolver<2> solver(settings, fluid);
+    const EnergyState E0 = energyOf(solver);
+    double t = 0;
+    while (t < endTime - 1e-12) t += solver.step(t, endTime - t);
+    const EnergyState E = energyOf(solver);
+    FrameRun r{dissipated(solver.works()), solver.works()[int(Channel::external)], E.EK + E.EP,
+               EnergyFunctionObject::residual(E, E0, solver.works()), solver.works()};
+    std::cout << (frame == Frame::tank ? "tank frame:     " : "inertial frame: ") << "dissipated " << r.dissipated
+              << ", Wext " << r.Wext << ", EM " << r.EM << ", residual " << r.residual << "; works";
+    for (int c = 0; c < nChannels; ++c) std::cout << " " << channelNames()[c] << " " << r.works[c];
+    std::cout << "\n";
+    return r;
+}
+
+TEST(EnergyBudget, DissipationIsFrameInvariantForDeltaSph)
+{
+    // A swaying tank at its first sloshing mode, omega_1 = sqrt(g k tanh(k H)), k = pi/L: the water
+    // runs up the walls. (deltaSPH cannot take a strong heave through its
+    // tension stage: its particles are pulled into the floor, the tensile instability the slides show.)
+    const double L = 0.1, H = 0.05, k = M_PI / L;
+    const double omega1 = std::sqrt(9.81 * k * std::tanh(k * H));
+    const TankMotion sway = TankMotion::harmonic(0.004, omega1, vector::UnitX(), TankMotion::Kind::harmonicSway);
+    const std::string schemes = presetText("deltaSPH");
+    // Two thirds of a sloshing period: the water has run up the wall and come back. (Later, at
+    // t = 0.295 s, a free-surface particle at the wall, with no pressure to hold it, slips through the
+    // wall: mirror ghosts hold particles by pressure only.)
+    const FrameRun tank = runTankMotion(Frame::tank, sway, schemes, 0.0025, L, 0.1, H, 20, 0.25);
+    const FrameRun inertial = runTankMotion(Frame::inertial, sway, schemes, 0.0025, L, 0.1, H, 20, 0.25);
+    // The bound: 2 %. (The two runs take different steps, the body-force limit sees different
+    // accelerations, so they agree to the time integration's error, not to round-off.)
+    EXPECT_NEAR(inertial.dissipated / tank.dissipated, 1.0, 0.02);
+    EXPECT_LT(tank.dissipated, 0.0);
+    // External work and mechanical energy are frame-dependent: they must differ (by the frame's
+    // kinetic energy, M U_T^2/2 at the end, and its work), and each frame's budget closes.
+    EXPECT_GT(std::abs(inertial.EM - tank.EM), 10 * std::abs(tank.residual));
+    EXPECT_LT(std::abs(tank.residual), 1e-3 * std::abs(tank.Wext));
+    EXPECT_LT(std::abs(inertial.residual), 1e-3 * std::abs(inertial.Wext));
+}
+
+TEST(EnergyBudget, DeltaAleSphFrameDifferenceIsMeasured)
+{
+    // The SLOWD heave law, a(t) = a0 exp(lambda t) cos(omega t), a0 = 6 g, through its first strong
+    // downward stage. The ALE momentum term (rho0/rho_i) sum (u_j du_j + u_i du_i).gradW V_j holds the
+    // absolute velocity, so adding the tank's velocity U_T changes it by U_T sum (du_j + du_i).gradW V_j:
+    // the frames' dissipations differ by that term's work. Measured and bounded here, not zero.
+    const TankMotion heave = TankMotion::slowdHeave(6 * 9.81, -2, 2 * M_PI * 6, vector::UnitY());
+    const std::string schemes = presetText("deltaALESPH", "particleShifting { Uref 4; }");
+    const FrameRun tank = runTankMotion(Frame::tank, heave, schemes, 0.0025, 0.1, 0.2, 0.05, 40, 0.15);
+    const FrameRun inertial = runTankMotion(Frame::inertial, heave, schemes, 0.0025, 0.1, 0.2, 0.05, 40, 0.15);
+    const double difference = inertial.dissipated - tank.dissipated;
+    const double tensileDifference = inertial.works[int(Channel::tensileControl)] - tank.works[int(Channel::tensileControl)];
+    std::cout << "deltaALESPH: dissipated, inertial - tank = " << difference << " J/m, of which the tensile control "
+              << tensileDifference << " J/m; Wext (inertial) " << inertial.Wext << " J/m\n";
+    // Measured: the difference is the tensile-instability control's, not the ALE term's. With
+    // P_ij = p_j - p_i the pair forces do not cancel, so under tension the fluid feels a net force
+    // F_TIC (about minus the floor's pressure force); its power F_TIC . u changes by F_TIC . U_T with the
+    // frame. The other channels agree between the frames within 25 % (measured: within 4 %, the
+    // shifting channel, a millionth of the work, within 20 %).
+    EXPECT_NEAR(tensileDifference / difference, 1.0, 0.01);
+    for (int c : {int(Channel::viscous), int(Channel::turbulent), int(Channel::densityDiffusion), int(Channel::wall)})
+    {
+        EXPECT_NEAR(inertial.works[c] / tank.works[c], 1.0, 0.25) << channelNames()[c];
+    }
+    EXPECT_LT(tank.dissipated, 0.0);
+    // Each frame's budget closes (0.1 % of the work put in, the bound).
+    EXPECT_LT(std::abs(tank.residual), 1e-3 * std::abs(tank.Wext));
+    EXPECT_LT(std::abs(inertial.residual), 1e-3 * std::abs(inertial.Wext));
+}
