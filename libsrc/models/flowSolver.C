@@ -671,10 +671,9 @@ void FlowSolver<D>::checkState(const State& s, double t) const
         for (int a = 0; a < D; ++a)
         {
             if (tank.side(a, false) == BoundaryType::periodic) continue;
-            // A particle may stray up to half a spacing past a wall plane: it then has no ghost of its
-            // own, and its neighbours' ghosts push it back. Further out it has escaped. An open side
-            // lets a splash go up to 50 support radii out.
-            const double wallMargin = 0.5 * tank.dx, openMargin = 50 * support_;
+            // reflectAtWalls has put back every particle less than a spacing past a wall; one still
+            // past it has escaped. An open side lets a splash go up to 50 support radii out.
+            const double wallMargin = 0.0, openMargin = 50 * support_;
             const double lo = tank.min[a] + offset[a] - (tank.side(a, false) == BoundaryType::open ? openMargin : wallMargin);
             const double hi = tank.max[a] + offset[a] + (tank.side(a, true) == BoundaryType::open ? openMargin : wallMargin);
             if (s.x[i][a] < lo || s.x[i][a] > hi)
@@ -684,6 +683,46 @@ void FlowSolver<D>::checkState(const State& s, double t) const
             }
         }
     }
+}
+
+// Mirror ghosts hold particles off a wall by pressure only, and a free-surface particle at a wall has
+// next to none: it may slip through the wall plane. Such a particle is reflected back, as an elastic
+// bounce off the wall (position mirrored, velocity relative to the wall reversed). The energy this
+// changes is booked, so the budget stays closed: the impulse's work on the moving wall, J . U_w, as
+// external work, and the rest (the kinetic energy relative to the wall is kept, the potential energy
+// changes by the position jump) in the wall channel. A particle more than a spacing past a wall in
+// one step has escaped: that is left to checkState.
+template<int D>
+ChannelArray FlowSolver<D>::reflectAtWalls(State& s, double t)
+{
+    ChannelArray work{};
+    const Tank& tank = settings_.tank;
+    const Vec offset = wallOffset(t), Uw = wallVelocity(t);
+    const Vec g = toDim<Vec>(settings_.gravity);
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        for (int a = 0; a < D; ++a)
+        {
+            for (int upper = 0; upper < 2; ++upper)
+            {
+                if (tank.side(a, upper) != BoundaryType::wall) continue;
+                const double w = (upper ? tank.max[a] : tank.min[a]) + offset[a];
+                const double beyond = upper ? s.x[i][a] - w : w - s.x[i][a];
+                if (beyond <= 0 || beyond > tank.dx) continue;
+                const Vec x0 = s.x[i], u0 = s.u[i];
+                s.x[i][a] = 2 * w - s.x[i][a];
+                s.u[i][a] = 2 * Uw[a] - s.u[i][a];
+                const double mi = m_[i];
+                const double dEK = 0.5 * mi * (s.u[i].squaredNorm() - u0.squaredNorm());
+                const double dEP = -mi * g.dot(s.x[i] - x0);
+                const double wallWork = (mi * (s.u[i] - u0)).dot(Uw);
+                work[int(Channel::external)] += wallWork;
+                work[int(Channel::wall)] += dEK + dEP - wallWork;
+                ++reflections_;
+            }
+        }
+    }
+    return work;
 }
 
 template<int D>
@@ -747,8 +786,10 @@ double FlowSolver<D>::step(double t, double dtMax)
         next.rho[i] = state_.rho[i] + w1 * (k_[0].drho[i] + k_[3].drho[i]) + w2 * (k_[1].drho[i] + k_[2].drho[i]);
     }
     wrapPeriodic(next);
+    const ChannelArray reflectionWork = reflectAtWalls(next, t + dt);
     checkState(next, t + dt);
     state_ = std::move(next);
+    for (int c = 0; c < nChannels; ++c) works_[c] += reflectionWork[c];
     // The works with the same weights as the state (physics.md 3.5).
     for (int c = 0; c < nChannels; ++c)
     {
@@ -828,6 +869,7 @@ typename FlowSolver<D>::Diagnostics FlowSolver<D>::diagnostics() const
         d.pMax = std::max(d.pMax, p);
         d.UMax = std::max(d.UMax, state_.u[i].norm());
     }
+    d.wallReflections = reflections_;
     if (settings_.schemes.freeSurface.enabled() && flag_.size() == size())
     {
         d.freeSurfaceCount = std::count(flag_.begin(), flag_.end(), SurfaceFlag::surface);

@@ -120,6 +120,7 @@ public:
     {
         double pMin = 0, pMax = 0, UMax = 0;
         long freeSurfaceCount = -1;  // -1 when detection is off
+        long wallReflections = 0;    // particles put back through a wall since the start of the run
     };
     Diagnostics diagnostics() const;
 
@@ -184,6 +185,8 @@ private:
     void forcePass(const State& s, double t, Derivative& out, StageInfo& info);
     void checkState(const State& s, double t) const;
     void wrapPeriodic(State& s) const;
+    ChannelArray reflectAtWalls(State& s, double t);
+    long reflections_ = 0;
 };
 
 extern template class FlowSolver<2>;

@@ -296,6 +296,7 @@ private:
         const auto d = solver_->diagnostics();
         std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
         if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
+        if (d.wallReflections > 0) std::cout << ", wall reflections so far " << d.wallReflections;
         std::cout << "\n";
     }
 
