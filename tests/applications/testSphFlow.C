@@ -147,6 +147,33 @@ TEST(SphFlow, StopAtWriteNowWritesAndStops)
     fs::remove_all(dir);
 }
 
+TEST(SphFlow, AFailingRunSaysWhyAndKeepsItsLastGoodState)
+{
+    const fs::path dir = makeCase("blowUp", 0.04);
+    // One particle shot upward at 1000 m/s: in its first step it passes the ceiling by far more than a
+    // spacing, which no wall reflection can take back. Standard SPH, whose small artificial viscosity
+    // cannot stop it within the step (the eddy viscosity of deltaALESPH would).
+    writeFile(dir / "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/standardSPH\"\n");
+    sph::ParticleSet fluid = sph::readTimeFolder(dir, "0")[0];
+    fluid.vectorField("U")[fluid.size() - 1] = sph::vector(0, 1000, 0);
+    sph::FieldWriteOptions o;
+    o.location = "0/fluid";
+    sph::writeVectorField(dir / "0/fluid/U", fluid.vectorField("U"), o);
+    EXPECT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 1);
+    const std::string log = readFile(dir / "log.sphFlow");
+    // It says where and when (here the flying particle's density goes negative before it is checked
+    // against the ceiling; either is a stop).
+    EXPECT_NE(log.find("the run cannot go on at time 0 (step 0)"), std::string::npos) << log;
+    EXPECT_NE(log.find("particle id"), std::string::npos) << log;
+    EXPECT_NE(log.find("the last good state is in time folder 0"), std::string::npos) << log;
+    // The state written is the last good one: the start, with its particles all there.
+    const auto sets = sph::readTimeFolder(dir, sph::listTimes(dir).back().name);
+    ASSERT_EQ(sets.size(), 1u);
+    EXPECT_EQ(sets[0].size(), fluid.size());
+    EXPECT_EQ(sets[0].vectorField("U")[fluid.size() - 1][1], 1000.0);
+    fs::remove_all(dir);
+}
+
 // Each bad value: non-zero exit and an error naming the file and the keyword.
 struct BadInput
 {

@@ -176,18 +176,32 @@ TEST(DistinctTimeName, KeepsPrecisionWithoutCollision)
 
 // -- listing and selecting
 
+// A crash between the two renames of an overwrite leaves only ".<name>.old": listing puts it back.
+TEST_F(TimeFoldersTest, ListTimesRecoversAnInterruptedOverwrite)
+{
+    fs::create_directories(case_ / "0");
+    fs::create_directories(case_ / ".0.4.old" / "fluid");
+    fs::create_directories(case_ / ".0.4.writing");
+    const auto times = sph::listTimes(case_);
+    EXPECT_EQ(names(times), (std::vector<std::string>{"0", "0.4"}));
+    EXPECT_TRUE(fs::exists(case_ / "0.4" / "fluid"));
+    EXPECT_FALSE(fs::exists(case_ / ".0.4.old"));
+}
+
 TEST_F(TimeFoldersTest, ListTimesSortsNumericallyAndSkipsOthers)
 {
     for (const char* d : {"0", "0.1", "0.05", "1e-05", "10", "2", "constant", "system", "abc", "0.1abc",
-                          ".0.3.writing", ".0.4.old", "VTK", "nan", "inf"})
+                          ".0.3.writing", ".0.1.old", "VTK", "nan", "inf"})
     {
         fs::create_directories(case_ / d);
     }
     std::ofstream(case_ / "0.7") << "a file, not a time folder\n";
     const auto times = sph::listTimes(case_);
-    // Sorted by value, not by name ("10" < "2" as strings, "1e-05" after "0.1").
+    // Sorted by value, not by name ("10" < "2" as strings, "1e-05" after "0.1"). A staging folder is
+    // no time, nor is the ".0.1.old" of an overwrite that completed (0.1 exists).
     EXPECT_EQ(names(times), (std::vector<std::string>{"0", "1e-05", "0.05", "0.1", "2", "10"}));
     ASSERT_EQ(times.size(), 6u);
+    EXPECT_TRUE(fs::exists(case_ / ".0.1.old"));  // left alone: 0.1 is complete
     EXPECT_EQ(times[1].value, 1e-05);
     EXPECT_EQ(times[5].value, 10.0);
 }

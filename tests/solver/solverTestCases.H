@@ -18,7 +18,9 @@ namespace sph::testing
 // merge into the preset's).
 inline std::string presetText(const std::string& preset, const std::string& overrides = "")
 {
-    std::ifstream is(std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + preset);
+    const std::string file = std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + preset;
+    std::ifstream is(file);
+    if (!is) throw std::runtime_error("cannot open " + file);
     std::stringstream ss;
     ss << is.rdbuf() << "\n" << overrides << "\n";
     return ss.str();

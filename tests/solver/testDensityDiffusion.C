@@ -19,6 +19,7 @@
 //                      or the perturbed lattice undershoots its far-field minimum by 6.3e-4 kg/m^3 in one step,
 //                      the ring that a fourth-order operator leaves at the foot of a bump; the correction
 //                      vanishes exactly for quadratic fields, so what remains is ~ -grad^4 rho.
+#include "solverTestCases.H"
 #include "blockParticles.H"
 #include "dictionary.H"
 #include "flowSolver.H"
@@ -38,15 +39,6 @@ using namespace sph;
 namespace
 {
 
-std::string readPreset(const std::string& name)
-{
-    const std::string file = std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + name;
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("cannot open " + file);
-    std::ostringstream os;
-    os << is.rdbuf();
-    return os.str();
-}
 
 double uniform(std::mt19937& gen) { return 2.0 * (gen() / 4294967296.0) - 1.0; }
 
@@ -105,7 +97,7 @@ DiffusionSetup makeSetup(const std::string& type, bool perturbLattice, Field fie
     }
     s.settings.transport = transport;
     s.settings.tank = spec.tank;
-    const std::string text = readPreset("deltaSPH") + "\nviscosity { type none; }\ndensityDiffusion { type " + type + "; }\n";
+    const std::string text = sph::testing::presetText("deltaSPH") + "\nviscosity { type none; }\ndensityDiffusion { type " + type + "; }\n";
     s.settings.schemes = SphSchemes::read(Dictionary::parse(text), dx, 2, 0.0, c0);
     // Only the diffusion acts on rho (u = 0), nothing else is switched on that could move it.
     EXPECT_FALSE(s.settings.schemes.viscosity.enabled());

@@ -122,8 +122,10 @@ TEST(EnergyBudget, StandingWaveDecaysAtTheViscousRate)
     EXPECT_GT(r.laminarShare, 0.85);
     EXPECT_LT(r.laminarShare, 1.05);
     // Laminar dissipation is never positive (the pairwise form (K mu/2) sum F pi^2 r^2 V V <= 0, up to
-    // the ghosts' slightly asymmetric volumes: allowed a millionth of its largest magnitude).
+    // the ghosts' slightly asymmetric volumes: allowed a millionth of its largest magnitude), nor the
+    // density diffusion's beyond its higher-order terms (1 % of the viscous power's magnitude).
     EXPECT_LE(r.maxPV, 1e-6 * std::abs(r.minPV));
+    EXPECT_LE(r.maxPNdiffusion, 1e-2 * std::abs(r.minPV));
 }
 
 TEST(EnergyBudget, ResidualClosesAndConvergesLikeDtToTheFourth)
@@ -147,6 +149,7 @@ struct FrameRun
 {
     double dissipated, Wext, EM, residual;
     ChannelArray works;
+    ChannelArray maxPower, minPower;  // over every step's first stage
 };
 
 FrameRun runTankMotion(Frame frame, const TankMotion& motion, const std::string& schemes, double dx, double width,
@@ -164,10 +167,21 @@ FrameRun runTankMotion(Frame frame, const TankMotion& motion, const std::string&
     FlowSolver<2> solver(settings, fluid);
     const EnergyState E0 = energyOf(solver);
     double t = 0;
-    while (t < endTime - 1e-12) t += solver.step(t, endTime - t);
+    ChannelArray maxP, minP;
+    maxP.fill(-HUGE_VAL);
+    minP.fill(HUGE_VAL);
+    while (t < endTime - 1e-12)
+    {
+        t += solver.step(t, endTime - t);
+        for (int c = 0; c < nChannels; ++c)
+        {
+            maxP[c] = std::max(maxP[c], solver.lastPowers()[c]);
+            minP[c] = std::min(minP[c], solver.lastPowers()[c]);
+        }
+    }
     const EnergyState E = energyOf(solver);
     FrameRun r{dissipated(solver.works()), solver.works()[int(Channel::external)], E.EK + E.EP,
-               EnergyFunctionObject::residual(E, E0, solver.works()), solver.works()};
+               EnergyFunctionObject::residual(E, E0, solver.works()), solver.works(), maxP, minP};
     std::cout << (frame == Frame::tank ? "tank frame:     " : "inertial frame: ") << "dissipated " << r.dissipated
               << ", Wext " << r.Wext << ", EM " << r.EM << ", residual " << r.residual << "; works";
     for (int c = 0; c < nChannels; ++c) std::cout << " " << channelNames()[c] << " " << r.works[c];
@@ -225,7 +239,48 @@ TEST(EnergyBudget, DeltaAleSphFrameDifferenceIsMeasured)
         EXPECT_NEAR(inertial.works[c] / tank.works[c], 1.0, 0.25) << channelNames()[c];
     }
     EXPECT_LT(tank.dissipated, 0.0);
+    // Signs, at every step: the turbulent dissipation is never positive (harmonic-mean alpha_ij is
+    // symmetric, so its pairwise power is (K rho0/2) sum alpha F pi^2 r^2 V V <= 0; the ghosts' volumes
+    // allow a millionth of its magnitude); the density diffusion's is never positive to within its
+    // higher-order terms (allowed: 1 % of its largest magnitude, Antuono et al. 2015).
+    for (const FrameRun* r : {&tank, &inertial})
+    {
+        EXPECT_LE(r->maxPower[int(Channel::turbulent)], 1e-6 * std::abs(r->minPower[int(Channel::turbulent)]));
+        EXPECT_LE(r->maxPower[int(Channel::viscous)], 1e-6 * std::abs(r->minPower[int(Channel::viscous)]));
+        EXPECT_LE(r->maxPower[int(Channel::densityDiffusion)], 1e-2 * std::abs(r->minPower[int(Channel::densityDiffusion)]));
+    }
     // Each frame's budget closes (0.1 % of the work put in, the bound).
     EXPECT_LT(std::abs(tank.residual), 1e-3 * std::abs(tank.Wext));
     EXPECT_LT(std::abs(inertial.residual), 1e-3 * std::abs(inertial.Wext));
+}
+
+TEST(EnergyBudget, HeavingTankResidualConvergesLikeDtToTheFourth)
+{
+    // The heaving tank's first 0.04 s (the upward stage, water pressed to the floor at up to 7 g), tank
+    // frame, deltaALESPH; halving maxCFL halves dt (the acoustic limit binds). The bounds: the
+    // residual under 0.1 % of the work put in and falling by a factor 8 or more.
+    const TankMotion heave = TankMotion::slowdHeave(6 * 9.81, -2, 2 * M_PI * 6, vector::UnitY());
+    const std::string schemes = presetText("deltaALESPH", "particleShifting { Uref 4; }");
+    auto run = [&](double cfl) {
+        const Tank tank = boxTank(2, 0.0025, vector::Zero(), vector(0.1, 0.2, 0), BoundaryType::wall);
+        const vector gravity(0, -9.81, 0);
+        const ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(0.1, 0.05, 0), 1000, 40, gravity - 6 * 9.81 * vector::UnitY());
+        FlowSettings settings = makeSettings(tank, schemes, 1000, 1e-6, 40, gravity);
+        settings.motion.motion = heave;
+        settings.timeStep.maxCFL = cfl;
+        FlowSolver<2> solver(settings, fluid);
+        const EnergyState E0 = energyOf(solver);
+        double t = 0, maxResidual = 0, maxWext = 0;
+        while (t < 0.04 - 1e-12)
+        {
+            t += solver.step(t, 0.04 - t);
+            maxResidual = std::max(maxResidual, std::abs(EnergyFunctionObject::residual(energyOf(solver), E0, solver.works())));
+            maxWext = std::max(maxWext, std::abs(solver.works()[int(Channel::external)]));
+        }
+        std::cout << "maxCFL " << cfl << ": max |residual| " << maxResidual << ", max |Wext| " << maxWext << "\n";
+        return std::make_pair(maxResidual, maxWext);
+    };
+    const auto coarse = run(1.0), fine = run(0.5);
+    EXPECT_LT(coarse.first, 1e-3 * coarse.second);
+    EXPECT_GT(coarse.first / fine.first, 8.0);
 }

@@ -16,6 +16,7 @@
 //     the lattice quadrature of int x (x) gradW dV = -I; for Wendland C2 with h = 2 dx that quadrature is
 //     accurate to ~1e-3 on a regular lattice, the circle's particles being lattice nodes too. 2 % is
 //     the margin the detection's thresholds (0.75) rely on, and far above that quadrature error.
+#include "solverTestCases.H"
 #include "blockParticles.H"
 #include "dictionary.H"
 #include "flowSolver.H"
@@ -35,15 +36,6 @@ using namespace sph;
 namespace
 {
 
-std::string readPreset(const std::string& name)
-{
-    const std::string file = std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + name;
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("cannot open " + file);
-    std::ostringstream os;
-    os << is.rdbuf();
-    return os.str();
-}
 
 constexpr double rho0 = 1000, c0 = 10, dx = 0.02;
 
@@ -71,7 +63,7 @@ SurfaceResult<D> detect(const FluidRegion& region)
     settings.transport = transport;
     settings.tank = spec.tank;
     settings.gravity = vector::Zero();
-    const std::string text = readPreset("deltaALESPH") + "\nparticleShifting { Uref 1; }\n";
+    const std::string text = sph::testing::presetText("deltaALESPH") + "\nparticleShifting { Uref 1; }\n";
     settings.schemes = SphSchemes::read(Dictionary::parse(text), dx, D, transport.nu, c0);
     EXPECT_TRUE(settings.schemes.freeSurface.enabled());
     const ParticleSet set = generateParticles(spec, transport, vector::Zero()).fluid;

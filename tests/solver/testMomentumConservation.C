@@ -13,6 +13,7 @@
 // not symmetric in i, j (P_ji = p_i - p_j or p_i + p_j), so the pressure force no longer cancels pair by
 // pair and momentum is not conserved (physics.md 1.2, "Consequence"). It runs here with the plain
 // pressure gradient (and freeSurface none, which tensile control would forbid).
+#include "solverTestCases.H"
 #include "blockParticles.H"
 #include "dictionary.H"
 #include "flowSolver.H"
@@ -31,15 +32,6 @@ using namespace sph;
 namespace
 {
 
-std::string readPreset(const std::string& name)
-{
-    const std::string file = std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + name;
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("cannot open " + file);
-    std::ostringstream os;
-    os << is.rdbuf();
-    return os.str();
-}
 
 // A uniform random number in [-1, 1) from the (standardised) mt19937 bit stream.
 double uniform(std::mt19937& gen) { return 2.0 * (gen() / 4294967296.0) - 1.0; }
@@ -100,7 +92,7 @@ FlowSolver<D> makeSolver(const MomentumCase& c)
     settings.transport = transport;
     settings.tank = spec.tank;
     settings.gravity = vector::Zero();
-    settings.schemes = SphSchemes::read(Dictionary::parse(readPreset(c.preset) + "\n" + c.overrides), dx, D, nu, c0);
+    settings.schemes = SphSchemes::read(Dictionary::parse(sph::testing::presetText(c.preset) + "\n" + c.overrides), dx, D, nu, c0);
     return FlowSolver<D>(settings, set);
 }
 

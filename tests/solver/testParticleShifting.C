@@ -9,6 +9,7 @@
 // The pseudo-step dt_s = 0.1 dx / Uref: with the limiter a particle moves at most 0.05 dx per iteration,
 // i.e. dt_s Uref = 0.05 h, the displacement the delta-plus law gives for CFL Ma = 0.05 (Sun et al. 2017's
 // delta r = CFL Ma (2h)^2 ... with the group's CFL ~ 1 and Ma ~ 0.05-0.1): a realistic, stable relaxation step.
+#include "solverTestCases.H"
 #include "blockParticles.H"
 #include "dictionary.H"
 #include "flowSolver.H"
@@ -28,15 +29,6 @@ using namespace sph;
 namespace
 {
 
-std::string readPreset(const std::string& name)
-{
-    const std::string file = std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + name;
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("cannot open " + file);
-    std::ostringstream os;
-    os << is.rdbuf();
-    return os.str();
-}
 
 double uniform(std::mt19937& gen) { return 2.0 * (gen() / 4294967296.0) - 1.0; }
 
@@ -70,7 +62,7 @@ struct ShiftCase
             for (int a = 0; a < D; ++a) x[a] += perturbation * dx * uniform(gen);
         settings.transport = transport;
         settings.tank = spec.tank;
-        const std::string text = readPreset("deltaSPH") + "\nparticleShifting { type deltaPlus; Uref 1; }\n";
+        const std::string text = sph::testing::presetText("deltaSPH") + "\nparticleShifting { type deltaPlus; Uref 1; }\n";
         settings.schemes = SphSchemes::read(Dictionary::parse(text), dx, D, transport.nu, c0);
     }
 };

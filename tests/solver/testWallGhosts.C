@@ -10,6 +10,7 @@
 //   * pressure: p_parent + rho0 f . (x_g - x_parent), f = g - a_T the body force in the walls' frame.
 // The tank frame at rest (2D and 3D) and the inertial frame with a swaying tank (2D): the walls at
 // their moved position, the wall velocity U_w = A w sin(wt) along x.
+#include "solverTestCases.H"
 #include "dictionary.H"
 #include "flowSolver.H"
 #include "sphSchemes.H"
@@ -30,15 +31,6 @@ using namespace sph;
 namespace
 {
 
-std::string readPreset(const std::string& name)
-{
-    const std::string file = std::string(SLOSHSPH_SOURCE_DIR) + "/etc/caseDicts/sphSchemes/" + name;
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("cannot open " + file);
-    std::ostringstream os;
-    os << is.rdbuf();
-    return os.str();
-}
 
 constexpr double rho0 = 1000, c0 = 20, dx = 0.05;  // h = 0.1, support 0.2
 
@@ -66,7 +58,7 @@ void checkGhosts(const WallCase& c)
     settings.tank.min = vector::Zero();
     settings.tank.max = vector(1, 1, D == 3 ? 1 : 0);
     settings.tank.boundary.fill(BoundaryType::wall);
-    const std::string text = readPreset("deltaSPH") + (c.noSlip ? "\nwalls { type noSlip; }\n" : "\n");
+    const std::string text = sph::testing::presetText("deltaSPH") + (c.noSlip ? "\nwalls { type noSlip; }\n" : "\n");
     settings.schemes = SphSchemes::read(Dictionary::parse(text), dx, D, settings.transport.nu, c0);
 
     ParticleSet set;
