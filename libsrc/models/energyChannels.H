@@ -23,7 +23,7 @@ enum class Channel : int
     shifting,             // ALE/shifting terms, incl. -m g.du of the transport velocity
     tensileControl,       // what the TIC pressure leaves over
     artificialViscosity,  // Monaghan's artificial viscosity
-    wall,                 // the mirror ghosts' pressure power not delivered as wall work
+    wall,                 // the mirror ghosts' pressure and density-diffusion power not delivered as wall work
     count
 };
 

@@ -513,7 +513,10 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
 
             Vec aP = Vec::Zero(), aPw = Vec::Zero(), aV = Vec::Zero(), aVw = Vec::Zero(), aT = Vec::Zero(),
                 aTw = Vec::Zero(), aA = Vec::Zero();
-            double dDiv = 0, dDivW = 0, dDiff = 0, dAle = 0;
+            double dDiv = 0, dDivW = 0, dDiff = 0, dDiffW = 0, dAle = 0;
+            // The largest pair coefficients: the diffusion the time step must resolve is the pairs'
+            // (harmonic means, at most twice the smaller of the two), not a lone particle's own.
+            double pairNuT = 0, pairNuD = 0;
 
             for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
@@ -545,14 +548,18 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
                     if (visc) { if (ghost) aVw += base; else aV += base; }
                     if (turb)
                     {
-                        const Vec at = TurbulenceTerm::harmonicMean(nuTi, nuTs_[j]) * base;
+                        const double alpha = TurbulenceTerm::harmonicMean(nuTi, nuTs_[j]);
+                        pairNuT = std::max(pairNuT, alpha);
+                        const Vec at = alpha * base;
                         if (ghost) aTw += at; else aT += at;
                     }
                 }
                 if (diff)
                 {
                     const double coeff = lesDiffusion ? TurbulenceTerm::harmonicMean(nuDi, nuDs_[j]) : diffusion.coefficient;
-                    dDiff += coeff * diffusion.psiDotGradW(rhoi, rhos_[j], gradRhoi, gradRhos_[j], xij, r2, gradW) * Vj;
+                    pairNuD = std::max(pairNuD, lesDiffusion ? coeff : 0.0);
+                    const double dd = coeff * diffusion.psiDotGradW(rhoi, rhos_[j], gradRhoi, gradRhos_[j], xij, r2, gradW) * Vj;
+                    if (ghost) dDiffW += dd; else dDiff += dd;
                 }
             }
 
@@ -568,14 +575,16 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             aA *= rho0 * invRho;
             const Vec acc = aP + aPw + aV + aVw + aT + aTw + aA + f;
             out.du[i] = acc;
-            out.drho[i] = dDiv + dDivW + dDiff + dAle;
+            out.drho[i] = dDiv + dDivW + dDiff + dDiffW + dAle;
             out.dx[i] = shift ? Vec(ui + dui) : ui;
 
             // Powers: m u . a for momentum contributions, m p/rho^2 . drho for continuity ones.
             const double mi = m_[i];
             const double e = mi * pi * invRho * invRho;
             auto& P = cs.power;
-            P[int(Channel::wall)] += mi * ui.dot(aPw) + e * dDivW;
+            // The ghosts' share of the density diffusion is the wall's: their density carries the
+            // hydrostatic correction for the walls' acceleration, which the fluid need not be in.
+            P[int(Channel::wall)] += mi * ui.dot(aPw) + e * (dDivW + dDiffW);
             if (tic) P[int(Channel::tensileControl)] += mi * ui.dot(aP) + e * dDiv;
             if (visc) P[int(artificial ? Channel::artificialViscosity : Channel::viscous)] += mi * ui.dot(aV + aVw);
             if (turb) P[int(Channel::turbulent)] += mi * ui.dot(aT + aTw);
@@ -588,8 +597,8 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             cs.wallViscousForce += mi * aVw;
             cs.wallTurbulentForce += mi * aTw;
             cs.maxAcc = std::max(cs.maxAcc, acc.norm());
-            cs.maxNuT = std::max(cs.maxNuT, nuTi);
-            cs.maxNuD = std::max(cs.maxNuD, nuDi);
+            cs.maxNuT = std::max(cs.maxNuT, pairNuT);
+            cs.maxNuD = std::max(cs.maxNuD, pairNuD);
         }
     }
 
@@ -647,7 +656,7 @@ double FlowSolver<D>::stableDeltaT(const StageInfo& info) const
     double dt = c.maxCFL * h_ / settings_.transport.c0;
     const double nu = settings_.schemes.viscosity.nuEff + info.maxNuT;
     if (nu > 0) dt = std::min(dt, c.maxViscousNumber * h_ * h_ / nu);
-    if (info.maxNuDelta > 0) dt = std::min(dt, c.maxViscousNumber * h_ * h_ / info.maxNuDelta);
+    if (info.maxNuDelta > 0) dt = std::min(dt, c.maxDiffusionNumber * h_ * h_ / info.maxNuDelta);
     if (info.maxAcceleration > 0) dt = std::min(dt, c.maxForceNumber * std::sqrt(h_ / info.maxAcceleration));
     return dt;
 }

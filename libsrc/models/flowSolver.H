@@ -30,7 +30,8 @@ namespace sph
 struct TimeStepControls
 {
     double maxCFL = 1.0;            // dt <= maxCFL h / c0
-    double maxViscousNumber = 0.125;  // dt <= maxViscousNumber h^2 / (nu + nu^T_max), and for nu^d
+    double maxViscousNumber = 0.125;  // dt <= maxViscousNumber h^2 / (nu + alpha_ij max)
+    double maxDiffusionNumber = 0.125;  // dt <= maxDiffusionNumber h^2 / delta_ij max (deltaLES; physics.md [I])
     double maxForceNumber = 0.25;   // dt <= maxForceNumber sqrt(h / |a|_max)
 };
 
@@ -73,7 +74,7 @@ public:
     struct StageInfo
     {
         ChannelArray power{};
-        double maxAcceleration = 0, maxNuT = 0, maxNuDelta = 0;
+        double maxAcceleration = 0, maxNuT = 0, maxNuDelta = 0;  // the largest pair coefficients alpha_ij, delta_ij
     };
 
     FlowSolver(const FlowSettings& settings, const ParticleSet& fluid);

@@ -65,6 +65,7 @@ ControlDict ControlDict::read(const fs::path& caseDir)
     if (c.logInterval < 1) throw IOError(d.file(), d.entry("logInterval").line, "logInterval", "expected at least 1");
     c.maxCFL = positiveScalarOr(d, "maxCFL", 1.0);
     c.maxViscousNumber = positiveScalarOr(d, "maxViscousNumber", 0.125);
+    c.maxDiffusionNumber = positiveScalarOr(d, "maxDiffusionNumber", 0.125);
     c.maxForceNumber = positiveScalarOr(d, "maxForceNumber", 0.25);
     c.minDeltaTFraction = positiveScalarOr(d, "minDeltaTFraction", 1e-3);
     if (d.found("functions"))

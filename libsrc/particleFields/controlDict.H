@@ -5,7 +5,8 @@
 //   writeControl timeStep|runTime|adjustableRunTime; writeInterval 0.05 (steps for timeStep);
 //   writeFormat ascii|binary; writePrecision 6; timeFormat general|fixed|scientific; timePrecision 6;
 //   purgeWrite 0; runTimeModifiable yes; logInterval 100 (steps between progress lines);
-//   maxCFL 1; maxViscousNumber 0.125; maxForceNumber 0.25; minDeltaTFraction 1e-3;
+//   maxCFL 1; maxViscousNumber 0.125; maxDiffusionNumber 0.125 (deltaLES density diffusion);
+//   maxForceNumber 0.25; minDeltaTFraction 1e-3;
 //   functions { energy { type energy; } }
 #pragma once
 
@@ -39,7 +40,8 @@ struct ControlDict
     int purgeWrite = 0;
     bool runTimeModifiable = true;
     long logInterval = 100;
-    double maxCFL = 1.0, maxViscousNumber = 0.125, maxForceNumber = 0.25, minDeltaTFraction = 1e-3;
+    double maxCFL = 1.0, maxViscousNumber = 0.125, maxDiffusionNumber = 0.125, maxForceNumber = 0.25,
+           minDeltaTFraction = 1e-3;
     Dictionary functions;  // the function objects' sub-dictionaries, read by their owners
 
     std::filesystem::path file;

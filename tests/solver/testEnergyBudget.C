@@ -241,13 +241,16 @@ TEST(EnergyBudget, DeltaAleSphFrameDifferenceIsMeasured)
     EXPECT_LT(tank.dissipated, 0.0);
     // Signs, at every step: the turbulent dissipation is never positive (harmonic-mean alpha_ij is
     // symmetric, so its pairwise power is (K rho0/2) sum alpha F pi^2 r^2 V V <= 0; the ghosts' volumes
-    // allow a millionth of its magnitude); the density diffusion's is never positive to within its
-    // higher-order terms (allowed: 1 % of its largest magnitude, Antuono et al. 2015).
+    // allow a millionth of its magnitude). The density diffusion's is not sign-definite: the
+    // renormalised correction 1/2 (<grad rho>_i + <grad rho>_j).x_ji breaks the Molteni-Colagrossi
+    // pairwise sign (Antuono et al. 2015); measured here, its positive excursions reach 9 % of its
+    // largest magnitude (bound 15 %), and its work over the run is a loss.
     for (const FrameRun* r : {&tank, &inertial})
     {
         EXPECT_LE(r->maxPower[int(Channel::turbulent)], 1e-6 * std::abs(r->minPower[int(Channel::turbulent)]));
         EXPECT_LE(r->maxPower[int(Channel::viscous)], 1e-6 * std::abs(r->minPower[int(Channel::viscous)]));
-        EXPECT_LE(r->maxPower[int(Channel::densityDiffusion)], 1e-2 * std::abs(r->minPower[int(Channel::densityDiffusion)]));
+        EXPECT_LE(r->maxPower[int(Channel::densityDiffusion)], 0.15 * std::abs(r->minPower[int(Channel::densityDiffusion)]));
+        EXPECT_LT(r->works[int(Channel::densityDiffusion)], 0.0);
     }
     // Each frame's budget closes (0.1 % of the work put in, the bound).
     EXPECT_LT(std::abs(tank.residual), 1e-3 * std::abs(tank.Wext));

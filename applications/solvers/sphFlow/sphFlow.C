@@ -209,7 +209,7 @@ public:
                     std::cout << "Time = " << std::setprecision(8) << t << "  step " << index << "  deltaT = "
                               << std::setprecision(4) << dt << "  particles " << solver_->size() << "  clock "
                               << std::setprecision(4) << elapsed << " s  left ~ "
-                              << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s\n";
+                              << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
                 }
             }
             writeFinalEnergyRow(t);
@@ -236,7 +236,7 @@ private:
 
     TimeStepControls timeStepControls() const
     {
-        return TimeStepControls{control_.maxCFL, control_.maxViscousNumber, control_.maxForceNumber};
+        return TimeStepControls{control_.maxCFL, control_.maxViscousNumber, control_.maxDiffusionNumber, control_.maxForceNumber};
     }
 
     EnergyState energyState() const
@@ -297,7 +297,7 @@ private:
         std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
         if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
         if (d.wallReflections > 0) std::cout << ", wall reflections so far " << d.wallReflections;
-        std::cout << "\n";
+        std::cout << std::endl;
     }
 
     // The last good state is written as a time folder before the run stops.
