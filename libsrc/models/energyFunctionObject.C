@@ -11,8 +11,7 @@ EnergyFunctionObject::EnergyFunctionObject(const std::string& name, const Dictio
                                            const std::string& startTimeName, int precision)
 {
     dict.getWordFrom("type", {"energy"});
-    const std::string control = dict.getWordFromOr("writeControl", {"timeStep"}, "timeStep");
-    (void)control;
+    dict.getWordFromOr("writeControl", {"timeStep"}, "timeStep");  // rows are per step (or every writeInterval steps)
     interval_ = dict.getLabelOr("writeInterval", 1);
     if (interval_ < 1) throw IOError(dict.file(), dict.entry("writeInterval").line, "writeInterval", "expected at least 1 step");
     dict.checkUnknownKeywords();

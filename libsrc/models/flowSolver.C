@@ -114,6 +114,15 @@ typename FlowSolver<D>::Vec FlowSolver<D>::bodyForce(double t) const
     return f;
 }
 
+// The force per unit mass in the walls' frame (gravity less the tank's acceleration), whatever frame
+// the case is solved in: the ghosts' hydrostatic correction continues the pressure field across a wall.
+template<int D>
+typename FlowSolver<D>::Vec FlowSolver<D>::wallFrameForce(double t) const
+{
+    const auto& motion = settings_.motion.motion;
+    return toDim<Vec>(settings_.gravity - motion.acceleration(t) * motion.direction());
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Sources: the fluid, its periodic images, then the mirror ghosts of the walls (Colagrossi & Landrini
 // 2003). Images are built axis by axis from what exists so far, so corners get their images; ghosts
@@ -126,9 +135,7 @@ void FlowSolver<D>::buildSources(const State& s, double t)
     const double rho0 = settings_.transport.rho0, c0 = settings_.transport.c0;
     const Vec offset = wallOffset(t);
     const Vec Uw = wallVelocity(t);
-    // The force per unit mass in the walls' frame, for the ghosts' hydrostatic pressure correction.
-    const auto& motion = settings_.motion.motion;
-    const Vec fWall = toDim<Vec>(settings_.gravity - motion.acceleration(t) * motion.direction());
+    const Vec fWall = wallFrameForce(t);
     const bool noSlip = settings_.schemes.walls.type == WallCondition::Type::noSlip;
 
     xs_.assign(s.x.begin(), s.x.end());
@@ -435,8 +442,7 @@ void FlowSolver<D>::updateSourceAuxiliaries(double t)
 {
     const std::size_t S = xs_.size();
     const double rho0 = settings_.transport.rho0, c0 = settings_.transport.c0;
-    const auto& motion = settings_.motion.motion;
-    const Vec fWall = toDim<Vec>(settings_.gravity - motion.acceleration(t) * motion.direction());
+    const Vec fWall = wallFrameForce(t);
     const Vec hydrostaticGradient = rho0 * fWall / (c0 * c0);
     dus_.resize(S);
     gradRhos_.resize(S);

@@ -145,6 +145,7 @@ public:
     Vec wallOffset(double t) const;
     Vec wallVelocity(double t) const;
     Vec bodyForce(double t) const;  // per unit mass, on the fluid, in the frame of the case
+    Vec wallFrameForce(double t) const;  // g - a_T(t): what the fluid at rest against a wall feels
 
 private:
     FlowSettings settings_;

@@ -55,8 +55,8 @@ ControlDict ControlDict::read(const fs::path& caseDir)
     }
     c.writeOptions.format = parseWriteFormat(d.getWordFromOr("writeFormat", {"ascii", "binary"}, "ascii"));
     c.writeOptions.precision = static_cast<int>(d.getLabelOr("writePrecision", 6));
-    const std::string compression = d.getWordFromOr("writeCompression", {"off", "no", "uncompressed"}, "off");
-    (void)compression;  // compressed output is not supported; only its "off" spellings are accepted
+    // Compressed output is not supported: only the "off" spellings are accepted.
+    d.getWordFromOr("writeCompression", {"off", "no", "uncompressed"}, "off");
     c.timeFormat.kind = parseTimeFormat(d.getWordFromOr("timeFormat", {"general", "fixed", "scientific"}, "general"));
     c.timeFormat.precision = static_cast<int>(d.getLabelOr("timePrecision", 6));
     c.purgeWrite = static_cast<int>(d.getLabelOr("purgeWrite", 0));
