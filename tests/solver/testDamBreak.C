@@ -1,5 +1,5 @@
 // Dam break against experiment: the surge front of a collapsing column a wide and 2a high (Martin &
-// Moyce 1952, n^2 = 2, a = 2.25 in; digitised points in ../shared/data/martin_moyce_1952_a2p25in.csv,
+// Moyce 1952, n^2 = 2, a = 2.25 in; digitised points in tests/data/martin_moyce_1952_a2p25in.csv,
 // Z = x_front/a against T = t sqrt(2g/a)). Error against run time at two resolutions.
 #include "solverTestCases.H"
 
@@ -29,7 +29,7 @@ struct Point
 
 std::vector<Point> experiment()
 {
-    std::ifstream is(std::string(SLOSHSPH_SOURCE_DIR) + "/../shared/data/martin_moyce_1952_a2p25in.csv");
+    std::ifstream is(std::string(SLOSHSPH_SOURCE_DIR) + "/tests/data/martin_moyce_1952_a2p25in.csv");
     std::vector<Point> points;
     std::string line;
     std::getline(is, line);  // header
