@@ -25,6 +25,11 @@ sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphP
 sloshsph_add_test_suite(testApplications applications particleFields sphModels)
 sloshsph_add_test_suite(testSolver solver sphModels)
 
+# The Google Benchmark program (speed is measured there, never asserted in a test).
+if(SLOSHSPH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
 # Suites that run the applications need them built first.
 foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticles" "testApplications:sphDictionary"
              "testApplications:sphFlow" "testSolver:sphFlow" "testApplications:energyBudget")

@@ -1,0 +1,387 @@
+// sloshSPH benchmarks: the cost of the right-hand side of FlowSolver<2> on a 2D hydrostatic tank.
+//
+//   RHS/<preset>/N:<n>/omp:<t>       one evaluate() per iteration, each scheme preset, N = 1e4, 1e5, 1e6,
+//                                    1 and 2 OpenMP threads
+//   Term/<variant>/N:100000/omp:2    deltaSPH with single terms switched off or on: what each term costs
+//   Run/<preset>/N:5000/steps:200/omp:<t>   a whole run, 200 RK4 steps (800 evaluations) from rest
+//   Memory/<preset>/N:1000000        resident memory per particle of a constructed, evaluated solver
+//
+// The case: a water box nx x ny = N particles (nx/ny close to 1.6) in a 1 m wide tank walled on every
+// side (mirror ghosts), dx = 1/nx, hydrostatic at rest; g = (0, -9.81, 0), rho0 1000, c0 20, nu 1e-6.
+// Times are wall-clock (UseRealTime): the work runs on OpenMP threads, not the benchmark's thread.
+//
+// Counters (rates are per second of wall time):
+//   items_per_second   particles per second (one RHS per particle; particle-steps per second for Run/)
+//   s/particle         seconds per particle per RHS (the inverse of the above)
+//   pairs/particle     neighbour pairs per particle, FlowSolver::neighbourPairs() / N
+//   pairs/s            neighbour pairs per second of the whole RHS (one pair loop's worth of pairs: multiply
+//                      by the number of pair loops the scheme runs for pair evaluations per second)
+//   foreign CPUs       CPU time other processes used while the benchmark ran, in cores (noise indicator)
+//   RSS B/particle     (VmRSS after - VmRSS before) / N, around constructing the solver and one evaluate()
+//                      (the particle set it is built from exists before); peak B/particle uses VmHWM (the
+//                      peak is reset through /proc/self/clear_refs before construction where the kernel
+//                      allows it, else -1); step ... B/particle: the same after one RK4 step more
+#include "solverTestCases.H"
+
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+#include <omp.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace sph;
+
+namespace
+{
+
+constexpr double rho0 = 1000, c0 = 20, nu = 1e-6;
+const vector g(0, -9.81, 0);
+
+const std::vector<std::string> presets{"standardSPH", "deltaSPH", "deltaLESSPH", "deltaALESPH"};
+
+// deltaALESPH has no default reference velocity for the shifting law.
+std::string presetOverrides(const std::string& preset)
+{
+    return preset == "deltaALESPH" ? "particleShifting { Uref 1; }" : "";
+}
+
+// nx * ny = N exactly with nx/ny as close to 1.6 as N's divisors allow.
+std::pair<long, long> lattice(long N)
+{
+    long bestX = N, bestY = 1;
+    double bestErr = HUGE_VAL;
+    for (long ny = 1; ny * ny <= 4 * N; ++ny)
+    {
+        if (N % ny) continue;
+        const long nx = N / ny;
+        const double err = std::abs(std::log(static_cast<double>(nx) / ny / 1.6));
+        if (err < bestErr) { bestErr = err; bestX = nx; bestY = ny; }
+    }
+    return {bestX, bestY};
+}
+
+// The preset's text with whole entries replaced: each line of `replacements` ("viscosity { type none; }")
+// takes the place of the preset's line with the same first word (appending would merge the
+// sub-dictionaries, and a term's old keywords would then be rejected as unknown to its new type).
+std::string schemesText(const std::string& preset, const std::string& replacements)
+{
+    std::istringstream preset_(testing::presetText(preset)), repl(replacements);
+    std::vector<std::string> words;
+    std::string line;
+    while (std::getline(repl, line))
+    {
+        std::istringstream ls(line);
+        std::string w;
+        if (ls >> w) words.push_back(w);
+    }
+    std::ostringstream os;
+    while (std::getline(preset_, line))
+    {
+        std::istringstream ls(line);
+        std::string w;
+        ls >> w;
+        if (std::find(words.begin(), words.end(), w) == words.end()) os << line << "\n";
+    }
+    os << replacements << "\n" << presetOverrides(preset) << "\n";
+    return os.str();
+}
+
+struct TankCase
+{
+    FlowSettings settings;
+    ParticleSet fluid;
+};
+
+TankCase hydrostaticTank(const std::string& preset, const std::string& overrides, long N)
+{
+    const auto [nx, ny] = lattice(N);
+    const double dx = 1.0 / nx;
+    // Air above the water: a quarter of its depth plus a few rows, far beyond one support radius.
+    const long nyTank = ny + ny / 4 + 8;
+    const Tank tank = testing::boxTank(2, dx, vector::Zero(), vector(nx * dx, nyTank * dx, 0), BoundaryType::wall);
+    TankCase c{testing::makeSettings(tank, schemesText(preset, overrides), rho0, nu, c0, g), ParticleSet("fluid")};
+    c.fluid = testing::latticeFluid(tank, vector::Zero(), vector(nx * dx, ny * dx, 0), rho0, c0, g);
+    if (static_cast<long>(c.fluid.size()) != N)
+    {
+        throw std::runtime_error("lattice gave " + std::to_string(c.fluid.size()) + " particles, expected "
+                                 + std::to_string(N));
+    }
+    return c;
+}
+
+// CPU time taken by other processes while a benchmark ran, in CPUs (0 on an idle machine; 1 means one
+// core was busy elsewhere the whole time): /proc/stat's busy time minus this process's own.
+struct ForeignLoad
+{
+    static double ticks(bool self)
+    {
+        std::ifstream is(self ? "/proc/self/stat" : "/proc/stat");
+        std::string line;
+        std::getline(is, line);
+        std::istringstream ls(self ? line.substr(line.rfind(')') + 2) : line.substr(4));
+        std::vector<double> v;
+        std::string w;
+        while (ls >> w) v.push_back(std::atof(w.c_str()));
+        if (self) return v.size() > 12 ? v[11] + v[12] : 0;  // utime, stime (fields 14, 15)
+        double busy = 0;
+        for (std::size_t k = 0; k < v.size() && k < 8; ++k)
+            if (k != 3 && k != 4) busy += v[k];  // all but idle, iowait
+        return busy;
+    }
+    double busy0 = ticks(false), self0 = ticks(true);
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    double cpus() const
+    {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double hz = static_cast<double>(sysconf(_SC_CLK_TCK));
+        return wall > 0 ? ((ticks(false) - busy0) - (ticks(true) - self0)) / hz / wall : 0;
+    }
+};
+
+// Solvers kept between benchmarks that share the case, so a 1e6-particle set-up is paid once per case,
+// not once per thread count and repetition (and random interleaving does not rebuild them). At most
+// cacheParticles particles in all (about 3 GiB): beyond that the cache is emptied first.
+struct Cached
+{
+    std::unique_ptr<FlowSolver<2>> solver;
+    FlowSolver<2>::Derivative out;
+    FlowSolver<2>::StageInfo info;
+};
+std::map<std::string, std::unique_ptr<Cached>> cache;
+constexpr long cacheParticles = 5000000;
+
+Cached& cachedSolver(const std::string& preset, const std::string& overrides, long N)
+{
+    const std::string key = preset + "|" + overrides + "|" + std::to_string(N);
+    const auto found = cache.find(key);
+    if (found != cache.end()) return *found->second;
+    long held = 0;
+    for (const auto& [k, c] : cache) held += static_cast<long>(c->solver->size());
+    if (held + N > cacheParticles) cache.clear();
+    auto c = std::make_unique<Cached>();
+    {
+        const TankCase tc = hydrostaticTank(preset, overrides, N);
+        c->solver = std::make_unique<FlowSolver<2>>(tc.settings, tc.fluid);
+    }
+    // A first evaluation sizes every work array; the timed ones reuse them.
+    c->solver->evaluate(c->solver->state(), 0, c->out, c->info);
+    return *(cache[key] = std::move(c));
+}
+
+void setCounters(benchmark::State& state, long N, std::size_t pairs)
+{
+    state.SetItemsProcessed(state.iterations() * N);
+    state.counters["s/particle"] = benchmark::Counter(static_cast<double>(N),
+                                                      benchmark::Counter::kIsIterationInvariantRate
+                                                          | benchmark::Counter::kInvert);
+    state.counters["pairs/particle"] = static_cast<double>(pairs) / N;
+    state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(pairs),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void rhsBenchmark(benchmark::State& state, const std::string& preset, const std::string& overrides, long N,
+                  int threads)
+{
+    omp_set_num_threads(threads);
+    Cached* c = nullptr;
+    try
+    {
+        c = &cachedSolver(preset, overrides, N);
+    }
+    catch (const std::exception& e)
+    {
+        state.SkipWithError(e.what());
+        return;
+    }
+    FlowSolver<2>& solver = *c->solver;
+    const ForeignLoad load;
+    for (auto _ : state)
+    {
+        solver.evaluate(solver.state(), 0, c->out, c->info);
+        benchmark::DoNotOptimize(c->out.drho.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["foreign CPUs"] = load.cpus();
+    setCounters(state, N, solver.neighbourPairs());
+    state.counters["omp"] = threads;
+}
+
+void runBenchmark(benchmark::State& state, const std::string& preset, long N, int steps, int threads)
+{
+    omp_set_num_threads(threads);
+    cache.clear();
+    std::size_t pairs = 0;
+    const ForeignLoad load;
+    for (auto _ : state)
+    {
+        state.PauseTiming();
+        const TankCase tc = hydrostaticTank(preset, "", N);
+        FlowSolver<2> solver(tc.settings, tc.fluid);
+        state.ResumeTiming();
+        double t = 0;
+        try
+        {
+            for (int n = 0; n < steps; ++n) t += solver.step(t, 1.0);
+        }
+        catch (const std::exception& e)
+        {
+            state.SkipWithError(e.what());
+            return;
+        }
+        state.PauseTiming();
+        pairs = solver.neighbourPairs();
+        state.counters["simulated s"] = t;
+        state.counters["UMax"] = solver.diagnostics().UMax;
+        state.ResumeTiming();
+    }
+    state.counters["foreign CPUs"] = load.cpus();
+    state.SetItemsProcessed(state.iterations() * N * steps);
+    state.counters["RHS particles/s"] = benchmark::Counter(4.0 * N * steps, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["pairs/particle"] = static_cast<double>(pairs) / N;
+    state.counters["omp"] = threads;
+}
+
+// kB values of /proc/self/status lines, in bytes.
+double procStatusBytes(const std::string& field)
+{
+    std::ifstream is("/proc/self/status");
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.compare(0, field.size() + 1, field + ":") == 0)
+        {
+            std::istringstream ls(line.substr(field.size() + 1));
+            double kB = 0;
+            ls >> kB;
+            return kB * 1024;
+        }
+    }
+    return -1;
+}
+
+bool resetPeakRss()
+{
+    std::ofstream os("/proc/self/clear_refs");
+    os << "5";
+    os.flush();
+    return static_cast<bool>(os);
+}
+
+void memoryBenchmark(benchmark::State& state, const std::string& preset, long N)
+{
+    omp_set_num_threads(2);
+    cache.clear();
+    const TankCase tc = hydrostaticTank(preset, "", N);
+    malloc_trim(0);
+    const double before = procStatusBytes("VmRSS");
+    const bool peakReset = resetPeakRss();
+    std::unique_ptr<FlowSolver<2>> solver;
+    FlowSolver<2>::Derivative out;
+    FlowSolver<2>::StageInfo info;
+    for (auto _ : state)
+    {
+        solver = std::make_unique<FlowSolver<2>>(tc.settings, tc.fluid);
+        solver->evaluate(solver->state(), 0, out, info);
+        benchmark::DoNotOptimize(out.drho.data());
+    }
+    const double after = procStatusBytes("VmRSS");
+    const double peak = procStatusBytes("VmHWM");
+    // One RK4 step on top: it touches the four stage derivatives (the constructor sizes them, but an
+    // Eigen vector's pages stay unmapped until written) and the stage and next states.
+    solver->step(0, 1.0);  // after the timed loop: not timed
+    const double afterStep = procStatusBytes("VmRSS");
+    const double peakStep = procStatusBytes("VmHWM");
+    state.counters["RSS B/particle"] = (after - before) / N;
+    state.counters["peak B/particle"] = peakReset ? (peak - before) / N : -1;
+    state.counters["step RSS B/particle"] = (afterStep - before) / N;
+    state.counters["step peak B/particle"] = peakReset ? (peakStep - before) / N : -1;
+    state.counters["RSS before MiB"] = before / (1 << 20);
+    state.counters["RSS after MiB"] = after / (1 << 20);
+    state.counters["pairs/particle"] = static_cast<double>(solver->neighbourPairs()) / N;
+    solver.reset();
+    malloc_trim(0);
+}
+
+std::string nLabel(long N) { return "N:" + std::to_string(N); }
+
+void registerAll()
+{
+    // Memory first, while the heap is fresh.
+    for (const auto& p : presets)
+    {
+        benchmark::RegisterBenchmark(("Memory/" + p + "/" + nLabel(1000000)).c_str(),
+                                     [p](benchmark::State& s) { memoryBenchmark(s, p, 1000000); })
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+
+    for (const auto& p : presets)
+        for (long N : {10000L, 100000L, 1000000L})
+            for (int t : {1, 2})
+            {
+                benchmark::RegisterBenchmark(("RHS/" + p + "/" + nLabel(N) + "/omp:" + std::to_string(t)).c_str(),
+                                             [p, N, t](benchmark::State& s) { rhsBenchmark(s, p, "", N, t); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+            }
+
+    // Single terms switched off or on, on top of deltaSPH (laminar viscosity, antuono diffusion, no
+    // turbulence). "densityDiffusion none" also drops the renormalisation pass, which deltaSPH runs only
+    // for <grad rho>; molteniColagrossi keeps the diffusion term without that pass.
+    const std::vector<std::pair<std::string, std::string>> variants{
+        {"deltaSPH", ""},
+        {"viscosity:none", "viscosity { type none; }"},
+        {"densityDiffusion:none", "densityDiffusion { type none; }"},
+        {"densityDiffusion:molteniColagrossi", "densityDiffusion { type molteniColagrossi; }"},
+        {"viscosity:none+densityDiffusion:none", "viscosity { type none; }\ndensityDiffusion { type none; }"},
+        {"turbulence:smagorinsky", "turbulence { type smagorinsky; Cs 0.12; }"},
+        {"turbulence:smagorinsky+densityDiffusion:none",
+         "turbulence { type smagorinsky; Cs 0.12; }\ndensityDiffusion { type none; }"},
+        {"deltaSPH(again)", ""},
+    };
+    for (const auto& [name, overrides] : variants)
+    {
+        const std::string o = overrides;
+        // "(again)" repeats the baseline after the others: the spread between the two is the noise floor.
+        const std::string keyPad = name == "deltaSPH(again)" ? "\n" : "";
+        benchmark::RegisterBenchmark(("Term/" + name + "/" + nLabel(100000) + "/omp:2").c_str(),
+                                     [o, keyPad](benchmark::State& s) { rhsBenchmark(s, "deltaSPH", o + keyPad, 100000, 2); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+
+    for (const std::string p : {"deltaSPH", "deltaALESPH"})
+        for (int t : {1, 2})
+        {
+            benchmark::RegisterBenchmark(("Run/" + p + "/N:5000/steps:200/omp:" + std::to_string(t)).c_str(),
+                                         [p, t](benchmark::State& s) { runBenchmark(s, p, 5000, 200, t); })
+                ->Iterations(1)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+        }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    registerAll();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
