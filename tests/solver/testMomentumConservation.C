@@ -53,19 +53,9 @@ template<int D>
 FlowSolver<D> makeSolver(const MomentumCase& c)
 {
     const double dx = D == 2 ? L / 20 : L / 10;  // support 4 dx < L/2: a pair sees one periodic image only
-    BlockParticlesSpec spec;
-    spec.tank.dimension = D;
-    spec.tank.dx = dx;
-    spec.tank.min = vector::Zero();
-    spec.tank.max = vector(L, L, D == 3 ? L : 0.0);
-    spec.tank.boundary.fill(BoundaryType::periodic);
-    FluidRegion box;
-    box.min = spec.tank.min;
-    box.max = spec.tank.max;
-    spec.regions.push_back(box);
-    spec.hydrostatic = false;
-    TransportProperties transport{rho0, nu, c0};
-    ParticleSet set = generateParticles(spec, transport, vector::Zero()).fluid;
+    // A fully periodic box filled with the lattice, at rest and at rho0 (no gravity).
+    const Tank tank = sph::testing::boxTank(D, dx, vector::Zero(), vector(L, L, D == 3 ? L : 0.0), BoundaryType::periodic);
+    ParticleSet set = sph::testing::latticeFluid(tank, tank.min, tank.max, rho0, c0, vector::Zero());
 
     // Perturbed lattice, a smooth velocity field with a little noise, perturbed density and masses.
     std::mt19937 gen(12345);
@@ -89,8 +79,8 @@ FlowSolver<D> makeSolver(const MomentumCase& c)
     }
 
     FlowSettings settings;
-    settings.transport = transport;
-    settings.tank = spec.tank;
+    settings.transport = TransportProperties{rho0, nu, c0};
+    settings.tank = tank;
     settings.gravity = vector::Zero();
     settings.schemes = SphSchemes::read(Dictionary::parse(sph::testing::presetText(c.preset) + "\n" + c.overrides), dx, D, nu, c0);
     return FlowSolver<D>(settings, set);

@@ -44,26 +44,16 @@ struct ShiftCase
 
     ShiftCase(double spacing, double perturbation) : dx(spacing)
     {
-        BlockParticlesSpec spec;
-        spec.tank.dimension = D;
-        spec.tank.dx = dx;
-        spec.tank.min = vector::Zero();
-        spec.tank.max = vector(L, L, D == 3 ? L : 0.0);
-        spec.tank.boundary.fill(BoundaryType::periodic);
-        FluidRegion box;
-        box.min = spec.tank.min;
-        box.max = spec.tank.max;
-        spec.regions.push_back(box);
-        spec.hydrostatic = false;
-        TransportProperties transport{rho0, 1e-6, c0};
-        set = generateParticles(spec, transport, vector::Zero()).fluid;
+        // A fully periodic box filled with the lattice, at rest and at rho0 (no gravity).
+        const Tank tank = sph::testing::boxTank(D, dx, vector::Zero(), vector(L, L, D == 3 ? L : 0.0), BoundaryType::periodic);
+        set = sph::testing::latticeFluid(tank, tank.min, tank.max, rho0, c0, vector::Zero());
         std::mt19937 gen(777);
         for (auto& x : set.positions())
             for (int a = 0; a < D; ++a) x[a] += perturbation * dx * uniform(gen);
-        settings.transport = transport;
-        settings.tank = spec.tank;
+        settings.transport = TransportProperties{rho0, 1e-6, c0};
+        settings.tank = tank;
         const std::string text = sph::testing::presetText("deltaSPH") + "\nparticleShifting { type deltaPlus; Uref 1; }\n";
-        settings.schemes = SphSchemes::read(Dictionary::parse(text), dx, D, transport.nu, c0);
+        settings.schemes = SphSchemes::read(Dictionary::parse(text), dx, D, settings.transport.nu, c0);
     }
 };
 
