@@ -303,7 +303,7 @@ void FlowSolver<D>::renormalisationPass(const State& s)
     const bool gradU = sc.needsVelocityGradient();
     const bool shift = sc.particleShifting.enabled();
     const bool renorm = sc.needsRenormalisation();
-    L_.resize(N);
+    const bool surface = sc.freeSurface.enabled();  // the normal is only for detection and shifting's projection
     lambda_.assign(N, 1.0);
     gradRho_.assign(N, Vec::Zero());
     normal_.assign(N, Vec::Zero());
@@ -330,7 +330,7 @@ void FlowSolver<D>::renormalisationPass(const State& s)
             if (renorm)
             {
                 B.noalias() -= xij * gradVj.transpose();
-                sumGrad += gradVj;
+                if (surface) sumGrad += gradVj;
                 if (gradRho) sumRho += (rhos_[j] - rhoi) * gradVj;
                 if (gradU) G.noalias() += (us_[j] - ui) * gradVj.transpose();
             }
@@ -343,10 +343,12 @@ void FlowSolver<D>::renormalisationPass(const State& s)
             // 0.2) keeps the plain gradients: there the inverse would amplify noise without bound.
             Mat L = Mat::Identity();
             if (lambda_[i] > 0.2) L = B.inverse();
-            L_[i] = L;
-            const Vec nu = L * sumGrad;
-            const double nn = nu.norm();
-            normal_[i] = nn > 0 ? Vec(-nu / nn) : Vec::Zero();
+            if (surface)
+            {
+                const Vec nu = L * sumGrad;
+                const double nn = nu.norm();
+                normal_[i] = nn > 0 ? Vec(-nu / nn) : Vec::Zero();
+            }
             if (gradRho) gradRho_[i] = L * sumRho;
             if (gradU)
             {

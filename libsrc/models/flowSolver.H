@@ -171,7 +171,6 @@ private:
     std::vector<int> nbrIndex_;
     std::vector<int> cellStart_, cellSources_;
     // Renormalisation-pass results.
-    std::vector<Mat> L_;
     std::vector<double> lambda_, nuT_, nuD_;
     std::vector<Vec> gradRho_, normal_, du_;
     std::vector<SurfaceFlag> flag_;
