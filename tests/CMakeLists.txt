@@ -25,8 +25,8 @@ endfunction()
 sloshsph_add_test_suite(testParticleFields particleFields particleFields)
 sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
-sloshsph_add_test_suite(testApplications applications particleFields sphModels)
-sloshsph_add_test_suite(testSolver solver sphModels)
+sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing)
+sloshsph_add_test_suite(testSolver solver sphModels sphPostProcessing)
 
 # The Google Benchmark program (speed is measured there, never asserted in a test).
 if(SLOSHSPH_BUILD_BENCHMARKS)

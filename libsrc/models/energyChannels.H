@@ -39,4 +39,10 @@ inline const std::array<std::string, nChannels>& channelNames()
 
 inline bool isNumerical(int c) { return c >= static_cast<int>(Channel::densityDiffusion); }
 
+// The mechanical and compressible energies of a state: kinetic, potential (gravity), compressible.
+struct EnergyState
+{
+    double EK = 0, EP = 0, EC = 0;
+};
+
 } // namespace sph

@@ -402,16 +402,17 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
             if (!covered) flag_[i] = SurfaceFlag::surface;
         }
         // The band: within one support radius (2h) of a surface particle (ghosts carry their parent's flag).
+        // The surface flags are read from a copy: reading flag_ while other threads write band flags
+        // into it would be a data race, even though only the surface flags matter.
+        surfaceOnly_.resize(N);
+        for (std::size_t i = 0; i < N; ++i) surfaceOnly_[i] = flag_[i] == SurfaceFlag::surface;
 #pragma omp parallel for schedule(dynamic, 256)
         for (std::size_t i = 0; i < N; ++i)
         {
-            if (flag_[i] == SurfaceFlag::surface) continue;
+            if (surfaceOnly_[i]) continue;
             for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
-                const int parent = parent_[nbrIndex_[q]];
-                // Reading flag_[parent] while others write band flags is safe: only surface flags
-                // (set in the pass above) are read.
-                if (flag_[parent] == SurfaceFlag::surface) { flag_[i] = SurfaceFlag::band; break; }
+                if (surfaceOnly_[static_cast<std::size_t>(parent_[nbrIndex_[q]])]) { flag_[i] = SurfaceFlag::band; break; }
             }
         }
     }
@@ -504,6 +505,10 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
         double maxAcc = 0, maxNuT = 0, maxNuD = 0;
     };
     std::vector<ChunkSums> chunks(nChunks);
+    const bool record = recordWallForces_ && !insideStep_;
+    if (record) wallForce_.assign(N * 2 * D * 2, Vec::Zero());
+    const Tank& tank = settings_.tank;
+    const Vec offset = wallOffset(t);
 
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t c = 0; c < nChunks; ++c)
@@ -525,6 +530,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             // The largest pair coefficients: the diffusion the time step must resolve is the pairs'
             // (harmonic means, at most twice the smaller of the two), not a lone particle's own.
             double pairNuT = 0, pairNuD = 0;
+            const double invRhoi = 1.0 / rhoi, viscFactori = rho0 * invRhoi * K;
 
             for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
@@ -574,6 +580,19 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
                         const Vec at = alpha * base;
                         if (ghost) aTw += at; else aT += at;
                     }
+                }
+                if (record && ghost)
+                {
+                    // The force on the wall is minus the ghost pair's force on the fluid particle.
+                    Vec Fv = Vec::Zero();
+                    if (visc || turb)
+                    {
+                        const Vec uvji = uvs_[j] - ui;
+                        const Vec base = (ViscosityTerm::pi(uvji, xij, r2) * Vj) * gradW;
+                        if (visc) Fv -= (m_[i] * viscFactori * nuEff) * base;
+                        if (turb) Fv -= (m_[i] * viscFactori * TurbulenceTerm::harmonicMean(nuTi, nuTs_[j])) * base;
+                    }
+                    recordWallPair(i, j, (-m_[i] * invRhoi) * ap, Fv, tank, offset);
                 }
                 if (diff)
                 {
@@ -647,6 +666,38 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     }
 }
 
+// The pair force a ghost exerts on fluid particle i, booked on the wall(s) that made the ghost: one
+// per mirrored axis, on the side the ghost lies beyond. A ghost mirrored through one wall gives that
+// wall the whole force; a corner ghost, mirrored through several, gives each wall the component along
+// its own normal and shares the components along no mirrored normal equally. The sum over the walls is
+// the ghosts' total force, whatever the split.
+template<int D>
+void FlowSolver<D>::recordWallPair(std::size_t i, std::size_t j, const Vec& Fp, const Vec& Fv, const Tank& tank,
+                                   const Vec& offset)
+{
+    int sides[D];
+    int n = 0;
+    for (int a = 0; a < D; ++a)
+    {
+        if (!(reflect_[j] & (1u << a))) continue;
+        const bool upper = xs_[j][a] > 0.5 * (tank.min[a] + tank.max[a]) + offset[a];
+        sides[n++] = 2 * a + (upper ? 1 : 0);
+    }
+    for (int c = 0; c < D; ++c)
+    {
+        int owner = -1;
+        for (int k = 0; k < n; ++k)
+            if (sides[k] / 2 == c) owner = sides[k];
+        for (int k = 0; k < n; ++k)
+        {
+            const double share = owner >= 0 ? (sides[k] == owner ? 1.0 : 0.0) : 1.0 / n;
+            if (share == 0) continue;
+            wallForce_[wallSlot(i, sides[k], 0)][c] += share * Fp[c];
+            wallForce_[wallSlot(i, sides[k], 1)][c] += share * Fv[c];
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------------
 template<int D>
 void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInfo& info)
@@ -663,12 +714,26 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
     out.dx.resize(N);
     out.du.resize(N);
     out.drho.resize(N);
+    // A NaN or Inf in an RK4 stage would reach the neighbour search's cast to cell indices (undefined
+    // behaviour): stop here, naming the stage's time.
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        if (!(s.x[i].allFinite() && s.u[i].allFinite() && std::isfinite(s.rho[i])))
+        {
+            std::ostringstream os;
+            os << "a NaN or Inf appeared in the Runge-Kutta stage at time " << t << ": particle id " << id_[i]
+               << " at (" << s.x[i].transpose() << ") with velocity (" << s.u[i].transpose() << "), density "
+               << s.rho[i];
+            throw FlowFailure(os.str());
+        }
+    }
     buildSources(s, t);
     buildNeighbourLists();
     renormalisationPass(s);
     if (settings_.schemes.freeSurface.enabled() || settings_.schemes.particleShifting.enabled()) freeSurfacePass(s);
     updateSourceAuxiliaries(t);
     forcePass(s, t, out, info);
+    if (!insideStep_) lastPowers_ = info.power;
 }
 
 template<int D>
@@ -773,11 +838,19 @@ void FlowSolver<D>::wrapPeriodic(State& s) const
 }
 
 template<int D>
-double FlowSolver<D>::step(double t, double dtMax)
+double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& atStepStart)
 {
     const std::size_t N = size();
     StageInfo info[4];
     evaluate(state_, t, k_[0], info[0]);
+    if (atStepStart) atStepStart();
+    // Stages 2 to 4 leave lastPowers() and the recorded wall forces at the step's start.
+    struct InsideStep
+    {
+        bool& flag;
+        explicit InsideStep(bool& f) : flag(f) { flag = true; }
+        ~InsideStep() { flag = false; }
+    } insideStep(insideStep_);
     // A limit within a millionth of dtMax takes dtMax itself, so write and end times are hit exactly
     // instead of leaving a sliver of a step.
     const double stable = stableDeltaT(info[0]);
@@ -826,7 +899,6 @@ double FlowSolver<D>::step(double t, double dtMax)
     {
         works_[c] += w1 * (info[0].power[c] + info[3].power[c]) + w2 * (info[1].power[c] + info[2].power[c]);
     }
-    lastPowers_ = info[0].power;
     return dt;
 }
 

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -95,7 +96,10 @@ public:
     // One RK4 step from time t, with dt = min(stable limit, dtMax) (dtMax when the limit exceeds it by
     // less than a millionth); returns the dt taken. Throws
     // FlowFailure (the state left untouched) on NaN/Inf or a particle leaving the domain.
-    double step(double t, double dtMax);
+    // `atStepStart`, when given, is called after the first stage's evaluation, while the state, the
+    // works and lastPowers() (and the recorded wall forces) all still describe time t: the function
+    // objects sample there, so a row at time t is one consistent snapshot, and no extra evaluation.
+    double step(double t, double dtMax, const std::function<void()>& atStepStart = {});
 
     // Energies of the current state: kinetic, potential (gravity), compressible.
     struct Energies
@@ -108,8 +112,19 @@ public:
     // Works integrated with the RK4 weights since the start, per channel; settable for restarts.
     ChannelArray& works() { return works_; }
     const ChannelArray& works() const { return works_; }
-    // The powers of the last step's first stage (instantaneous, at the step's start time).
+    // The powers of the last step's first stage (instantaneous, at the step's start time), or of the
+    // last evaluate() called from outside step().
     const ChannelArray& lastPowers() const { return lastPowers_; }
+
+    // Per-particle wall forces (for the `forces` function object): when on, the first stage of each
+    // step and every outside evaluate() record, for each fluid particle and each side of the tank, the
+    // force the fluid exerts on that wall through the particle's ghost pairs (pressure, and laminar plus
+    // turbulent or artificial viscous parts). Off by default: it costs memory of 4 D vectors per particle.
+    void setRecordWallForces(bool on) { recordWallForces_ = on; }
+    bool recordsWallForces() const { return recordWallForces_; }
+    // On side s (TankSide order) through particle i: pressure, viscous. Zero where nothing was recorded.
+    Vec wallPressureForce(std::size_t i, int side) const { return wallForce_[wallSlot(i, side, 0)]; }
+    Vec wallViscousForce(std::size_t i, int side) const { return wallForce_[wallSlot(i, side, 1)]; }
     // The stability limit of the last step (before clipping to write or end times).
     double lastStableDeltaT() const { return lastStableDeltaT_; }
 
@@ -157,6 +172,10 @@ private:
     ChannelArray works_{};
     ChannelArray lastPowers_{};
     double lastStableDeltaT_ = 0;
+    bool recordWallForces_ = false;
+    bool insideStep_ = false;  // stages 2 to 4 of a step record no wall forces
+    std::vector<Vec> wallForce_;  // [(i * 2D + side) * 2 + part], part 0 pressure, 1 viscous
+    static std::size_t wallSlot(std::size_t i, int side, int part) { return (i * 2 * D + static_cast<std::size_t>(side)) * 2 + part; }
 
     // Per-evaluation work arrays, kept between calls to avoid reallocation.
     std::vector<double> p_, V_;
@@ -174,6 +193,7 @@ private:
     std::vector<double> lambda_, nuT_, nuD_;
     std::vector<Vec> gradRho_, normal_, du_;
     std::vector<SurfaceFlag> flag_;
+    std::vector<std::uint8_t> surfaceOnly_;  // the band pass's read-only copy of the surface flags
     // RK4 scratch.
     State stageState_;
     Derivative k_[4];
@@ -187,6 +207,8 @@ private:
     void checkState(const State& s, double t) const;
     void wrapPeriodic(State& s) const;
     ChannelArray reflectAtWalls(State& s, double t);
+    void recordWallPair(std::size_t i, std::size_t ghost, const Vec& pressureForce, const Vec& viscousForce,
+                        const Tank& tank, const Vec& offset);
     long reflections_ = 0;
 };
 

@@ -1,13 +1,17 @@
-# Post-processing: VTK output of particle sets (.vtp) and their time collections (.pvd).
-# VTK is linked privately: only this library's .C files include VTK headers, so no other target
-# needs VTK to compile against it.
+# Post-processing: function objects (functionObjects/, run by the solver and by sphPostProcess over
+# stored time folders), the analyses of their output (analysis/: the energy budget and its impact
+# events), and VTK output of particle sets (vtk/). VTK is linked privately: only vtk/'s .C files
+# include VTK headers, so no other target needs VTK to compile against this library.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
-file(GLOB sphPostProcessing_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+file(GLOB_RECURSE sphPostProcessing_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sphPostProcessing STATIC ${sphPostProcessing_SOURCES})
-target_include_directories(sphPostProcessing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sphPostProcessing PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis
+  ${CMAKE_CURRENT_SOURCE_DIR}/vtk)
 target_link_libraries(sphPostProcessing
-  PUBLIC particleFields
+  PUBLIC particleFields sphModels
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 set_target_properties(sphPostProcessing PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

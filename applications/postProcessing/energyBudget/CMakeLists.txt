@@ -1,1 +1,1 @@
-sloshsph_add_application(energyBudget LIBS sphModels)
+sloshsph_add_application(energyBudget LIBS sphPostProcessing)

@@ -1,1 +1,1 @@
-sloshsph_add_application(sphFlow LIBS sphModels)
+sloshsph_add_application(sphFlow LIBS sphModels sphPostProcessing)

@@ -7,6 +7,8 @@
 #include "controlDict.H"
 #include "energyFunctionObject.H"
 #include "flowSolver.H"
+#include "functionObjectList.H"
+#include "solverFlowView.H"
 #include "sphSchemes.H"
 #include "tankMotion.H"
 #include "timeFolders.H"
@@ -124,12 +126,14 @@ public:
         std::string lastName = start_.name;
         const double eps = 1e-12;  // relative tolerance for "at the write time"
 
+        bool timeFolderWritten = false;  // at t: the function objects' writeTime control
         auto writeNow = [&](double time) {
             TimeFormat& tf = control_.timeFormat;
             const std::string name = distinctTimeName(time, lastWritten, tf);
             writeTime(time, name, index, lastDt);
             lastWritten = time;
             lastName = name;
+            timeFolderWritten = true;
         };
 
         try
@@ -159,19 +163,21 @@ public:
                     if (control_.writeControl == ControlDict::WriteControl::adjustableRunTime)
                         dtMax = std::min(dtMax, nextWrite - t);
                 }
-                const EnergyState E = energyState();
-                const ChannelArray W = solver_->works();
                 double dt;
                 try
                 {
-                    dt = solver_->step(t, dtMax);
+                    // The function objects sample at the step's start time, after its first stage.
+                    dt = solver_->step(t, dtMax, [&] {
+                        const SolverFlowView<D> view(*solver_, t, index);
+                        functionObjects_.execute(view, false, timeFolderWritten);
+                        timeFolderWritten = false;
+                    });
                 }
                 catch (const FlowFailure& f)
                 {
                     fail(t, index, lastDt, f.what());
                     return 1;
                 }
-                if (energy_) energy_->write(t, E, W, solver_->lastPowers());
                 // The collapse check uses the stability limit: a step clipped to a write time may be short.
                 const double stable = solver_->lastStableDeltaT();
                 if (firstDt < 0) firstDt = stable;
@@ -212,14 +218,14 @@ public:
                               << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
                 }
             }
-            writeFinalEnergyRow(t);
+            executeFunctionObjectsAtEnd(t, index, timeFolderWritten);
         }
         catch (const FlowFailure& f)
         {
             fail(t, index, lastDt, f.what());
             return 1;
         }
-        if (energy_) energy_->flush();
+        functionObjects_.flush();
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
                   << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
@@ -232,7 +238,8 @@ private:
     ControlDict control_;
     StartPoint start_;
     std::unique_ptr<FlowSolver<D>> solver_;
-    std::unique_ptr<EnergyFunctionObject> energy_;
+    FunctionObjectList functionObjects_;
+    EnergyFunctionObject* energy_ = nullptr;  // in functionObjects_: its reference goes into uniform/time
 
     TimeStepControls timeStepControls() const
     {
@@ -247,30 +254,25 @@ private:
 
     void createFunctionObjects()
     {
-        const Dictionary& fos = control_.functions;
-        for (const std::string& name : fos.keys())
-        {
-            const Dictionary& d = fos.subDict(name);
-            const std::string type = d.getWordFrom("type", {"energy"});
-            if (type == "energy")
-            {
-                energy_ = std::make_unique<EnergyFunctionObject>(name, d, caseDir_, start_.name, control_.writeOptions.precision);
-                energy_->setReference(start_.hasEnergyReference ? start_.E0 : energyState());
-                std::cout << "Function object " << name << ": writing " << energy_->file().string() << "\n";
-            }
-        }
-        fos.checkUnknownKeywords();
+        functionObjects_ = FunctionObjectList(control_.functions,
+                                              FunctionObjectContext{caseDir_, start_.name, control_.writeOptions.precision});
+        energy_ = functionObjects_.find<EnergyFunctionObject>();
+        if (energy_) energy_->setReference(start_.hasEnergyReference ? start_.E0 : energyState());
+        solver_->setRecordWallForces(functionObjects_.needsWallForces());
+        for (const auto& fo : functionObjects_.objects())
+            std::cout << "Function object " << fo->name() << " (" << fo->type() << "): " << fo->summary() << "\n";
     }
 
-    // The last row, at the end time, with the powers of one more evaluation of the right-hand side.
-    void writeFinalEnergyRow(double t)
+    // The last rows, at the end time, with the powers (and wall forces) of one more evaluation.
+    void executeFunctionObjectsAtEnd(double t, long index, bool timeFolderWritten)
     {
-        if (!energy_) return;
+        if (functionObjects_.objects().empty()) return;
         typename FlowSolver<D>::Derivative k;
         typename FlowSolver<D>::StageInfo info;
         solver_->evaluate(solver_->state(), t, k, info);
-        energy_->write(t, energyState(), solver_->works(), info.power, true);
-        energy_->flush();
+        const SolverFlowView<D> view(*solver_, t, index);
+        functionObjects_.execute(view, true, timeFolderWritten);
+        functionObjects_.flush();
     }
 
     void writeTime(double t, const std::string& name, long index, double dt)
@@ -292,7 +294,7 @@ private:
         }
         writeTimeFolder(caseDir_, name, {&fluid}, u, control_.writeOptions);
         purgeTimeFolders(caseDir_, control_.purgeWrite);
-        if (energy_) energy_->flush();
+        functionObjects_.flush();
         const auto d = solver_->diagnostics();
         std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
         if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
@@ -317,7 +319,7 @@ private:
         {
             std::cerr << "    and the last good state could not be written: " << e.what() << "\n";
         }
-        if (energy_) energy_->flush();
+        functionObjects_.flush();
     }
 };
 

@@ -1,0 +1,58 @@
+// sloshSPH: what a function object sees of a flow at one time: the fluid particles' fields, the
+// kernel, the tank, the energies and channel works, and (when recorded) the walls' forces.
+//
+// Not a template: function objects are written once for 2D and 3D. Vectors come as 3-component
+// `vector`s with z = 0 in 2D, as the field files hold them. The solver gives one (SolverFlowView),
+// and so do stored time folders (sphPostProcess), which have no works, powers or wall forces.
+#pragma once
+
+#include "caseProperties.H"
+#include "energyChannels.H"
+#include "kernel.H"
+#include "particleSet.H"
+
+#include <cstddef>
+
+namespace sph
+{
+
+// The force the fluid exerts on a wall through one particle's ghost pairs.
+struct WallForce
+{
+    vector pressure = vector::Zero();
+    vector viscous = vector::Zero();  // laminar, turbulent or artificial viscosity
+};
+
+class FlowView
+{
+public:
+    virtual ~FlowView() = default;
+
+    virtual double time() const = 0;
+    virtual long timeIndex() const = 0;
+    virtual int dimension() const = 0;
+    virtual const Kernel& kernel() const = 0;
+    virtual const Tank& tank() const = 0;
+    // Where the tank's walls are now, relative to constant/tank's box (zero in the tank frame).
+    virtual vector wallOffset() const = 0;
+
+    // The fluid particles.
+    virtual std::size_t size() const = 0;
+    virtual vector position(std::size_t i) const = 0;
+    virtual vector velocity(std::size_t i) const = 0;
+    virtual double pressure(std::size_t i) const = 0;
+    virtual double density(std::size_t i) const = 0;
+    virtual double mass(std::size_t i) const = 0;
+
+    // The energy budget at this time: false where it is not known (stored time folders).
+    virtual bool hasEnergies() const = 0;
+    virtual EnergyState energies() const = 0;
+    virtual const ChannelArray& works() const = 0;
+    virtual const ChannelArray& powers() const = 0;
+
+    // Per-particle wall forces (side in TankSide order): false where they were not recorded.
+    virtual bool hasWallForces() const = 0;
+    virtual WallForce wallForce(std::size_t i, int side) const = 0;
+};
+
+} // namespace sph
