@@ -1,6 +1,8 @@
 #include "controlDict.H"
 
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace sph
 {
@@ -44,6 +46,15 @@ ControlDict ControlDict::read(const fs::path& caseDir)
     c.stopAt = stop == "endTime" ? StopAt::endTime : stop == "writeNow" ? StopAt::writeNow
              : stop == "noWriteNow" ? StopAt::noWriteNow : StopAt::nextWrite;
     c.endTime = d.getScalar("endTime");
+    // A run from startTime to an endTime not after it would take no step, yet still open (and so
+    // truncate) its energy.dat. With latestTime the start is the last folder, which the solver checks.
+    if (c.startFrom == StartFrom::startTime && !(c.endTime > c.startTime))
+    {
+        std::ostringstream message;
+        message << std::setprecision(17) << "endTime " << c.endTime << " is not after startTime " << c.startTime
+                << " (startFrom startTime): nothing to run";
+        throw IOError(d.file(), d.entry("endTime").line, "endTime", message.str());
+    }
     c.deltaT = positiveScalar(d, "deltaT");
     c.maxDeltaT = positiveScalarOr(d, "maxDeltaT", HUGE_VAL);
     const std::string wc = d.getWordFrom("writeControl", {"timeStep", "runTime", "adjustableRunTime"});

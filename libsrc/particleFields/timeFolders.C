@@ -55,20 +55,28 @@ bool parseNumber(const std::string& s, double& value)
 }
 } // namespace
 
-// A crash between the two renames of an overwrite leaves only ".<name>.old": put it back, so that
-// every reader (a restart above all) sees the last complete folder of that time.
-void recoverInterruptedOverwrites(const fs::path& caseDir)
+// A crash between the two renames of an overwrite leaves only ".<name>.old": put it back, so that a
+// restart sees the last complete folder of that time.
+void recoverInterruptedWrites(const fs::path& caseDir)
 {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(caseDir, ec))
+    const std::string prefix = ".", suffix = ".old";
+    for (const auto& e : fs::directory_iterator(caseDir))
     {
         const std::string n = e.path().filename().string();
-        const std::string suffix = ".old";
-        if (n.size() > suffix.size() + 1 && n[0] == '.' && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+        if (!e.is_directory() || n.size() <= prefix.size() + suffix.size() || n.compare(0, prefix.size(), prefix) != 0 ||
+            n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0)
         {
-            const fs::path original = caseDir / n.substr(1, n.size() - 1 - suffix.size());
-            if (!fs::exists(original)) fs::rename(e.path(), original, ec);
+            continue;
         }
+        const std::string name = n.substr(prefix.size(), n.size() - prefix.size() - suffix.size());
+        double value;
+        if (!parseNumber(name, value)) continue;  // not a time folder's backup
+        const fs::path original = caseDir / name;
+        // With <name> present the overwrite completed; its leftover backup is removed by the next write.
+        if (fs::exists(original)) continue;
+        fs::rename(e.path(), original);
+        std::cerr << "--> sloshSPH Warning: restored time folder " << original.string()
+                  << " from the backup an interrupted overwrite left\n";
     }
 }
 
@@ -76,7 +84,6 @@ std::vector<TimeDir> listTimes(const fs::path& caseDir)
 {
     std::vector<TimeDir> times;
     if (!fs::is_directory(caseDir)) return times;
-    recoverInterruptedOverwrites(caseDir);
     for (const auto& e : fs::directory_iterator(caseDir))
     {
         double v;
@@ -85,6 +92,27 @@ std::vector<TimeDir> listTimes(const fs::path& caseDir)
     }
     std::sort(times.begin(), times.end(), [](const TimeDir& a, const TimeDir& b) { return a.value < b.value; });
     return times;
+}
+
+const TimeDir* findTime(const std::vector<TimeDir>& times, double value)
+{
+    // A folder's value is parsed from its name, so the same digits written as startTime differ from it
+    // by the last bits of a decimal-to-binary conversion (1e-16) at most; 1e-12 absorbs that and stays
+    // below the spacing of names printed with up to 12 digits. Closer names (a timePrecision raised
+    // further by distinctTimeName) are told apart by taking the nearest.
+    const double relativeTolerance = 1e-12;
+    const TimeDir* nearest = nullptr;
+    double nearestDistance = HUGE_VAL;
+    for (const TimeDir& t : times)
+    {
+        const double distance = std::abs(t.value - value);
+        if (distance <= relativeTolerance * std::max(std::abs(t.value), std::abs(value)) && distance < nearestDistance)
+        {
+            nearest = &t;
+            nearestDistance = distance;
+        }
+    }
+    return nearest;
 }
 
 std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::string& ranges, bool latestTime,

@@ -39,9 +39,19 @@ struct TimeDir
     std::string name;
 };
 
-// The folders of `caseDir` whose names parse as numbers, sorted by value. An overwrite interrupted
-// between its two renames (only ".<name>.old" left) is first put back.
+// The folders of `caseDir` whose names parse as numbers, sorted by value. Read-only: a reader such as
+// particlesToVTK may list a case while a solver writes it, and must not touch the writer's folders.
 std::vector<TimeDir> listTimes(const std::filesystem::path& caseDir);
+
+// Puts back every ".<name>.old" whose <name> is missing: what an overwrite interrupted between its two
+// renames leaves. Only for the code that starts a run (sphFlow, before it lists its times): nothing
+// else may be writing the case then, whereas a reader doing this could undo a live writer's rename.
+void recoverInterruptedWrites(const std::filesystem::path& caseDir);
+
+// The folder of `times` whose value is `value`, within a relative tolerance of 1e-12 (the nearest one
+// when several are); nullptr when none is. For selecting a folder by a number read from a dictionary
+// (startTime), whatever digits its name was printed with.
+const TimeDir* findTime(const std::vector<TimeDir>& times, double value);
 
 // OpenFOAM's time selection: ranges like ":0.1,0.2,0.3:0.5,1:" (inclusive, either end open);
 // latestTime keeps the last only; noZero drops time 0. An empty `ranges` keeps all.

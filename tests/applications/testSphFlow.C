@@ -1,5 +1,5 @@
-// sphFlow as a user runs it: restart bit-exactness, thread-count independence, stopAt writeNow on a
-// running case, and the errors bad dictionaries get.
+// sphFlow as a user runs it: restart bit-exactness and recovery of an interrupted overwrite,
+// thread-count independence, stopAt writeNow on a running case, and the errors bad dictionaries get.
 #include "programRunner.H"
 #include "dictionary.H"
 #include "fieldIO.H"
@@ -16,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -46,15 +47,18 @@ std::string controlDict(double endTime, const std::string& extra = "")
     return os.str();
 }
 
-// A small tank with a meniscus (so the flow is not at rest) and the full deltaALESPH model.
-fs::path makeCase(const std::string& name, double endTime)
+// A small tank (200 particles) with a meniscus, so that the flow is not at rest.
+const std::string smallTank =
+    "dimension 2; dx 0.004;\n"
+    "tank { min (0 0 0); max (0.08 0.08 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+    "regions { water { type box; min (0 0 0); max (0.08 0.04 0); meniscus { height 8 [mm]; width 12 [mm]; } } }\n";
+
+// The tank with the full deltaALESPH model.
+fs::path makeCase(const std::string& name, double endTime, const std::string& blockParticlesDict = smallTank)
 {
     const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testSphFlow_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    writeFile(dir / "system/blockParticlesDict",
-              "dimension 2; dx 0.004;\n"
-              "tank { min (0 0 0); max (0.08 0.08 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
-              "regions { water { type box; min (0 0 0); max (0.08 0.04 0); meniscus { height 8 [mm]; width 12 [mm]; } } }\n");
+    writeFile(dir / "system/blockParticlesDict", blockParticlesDict);
     writeFile(dir / "constant/transportProperties", "rho0 1000; nu 1e-6; c0 10;\n");
     writeFile(dir / "constant/g", "value (0 -9.81 0);\n");
     writeFile(dir / "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/deltaALESPH\"\nparticleShifting { Uref 0.6; }\n");
@@ -94,18 +98,66 @@ TEST(SphFlow, RestartIsBitExact)
     fs::remove_all(split);
 }
 
+// A crash between the two renames of an overwrite leaves only ".0.002.old": the restart puts it back
+// and starts from it (listing alone would not see 0.002, and would start from 0).
+TEST(SphFlow, RestartRecoversAnInterruptedOverwrite)
+{
+    // A few steps each way: what is tested is where the restart starts from.
+    auto shortRun = [](double endTime) {
+        return controlDict(endTime).replace(controlDict(endTime).find("writeInterval 0.02"), 18, "writeInterval 0.002");
+    };
+    const fs::path dir = makeCase("recover", 0.002);
+    writeFile(dir / "system/controlDict", shortRun(0.002));
+    ASSERT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0) << readFile(dir / "log.sphFlow");
+    fs::rename(dir / "0.002", dir / ".0.002.old");
+    writeFile(dir / "system/controlDict", shortRun(0.004));
+    ASSERT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow.restart"), 0)
+        << readFile(dir / "log.sphFlow.restart");
+    const std::string log = readFile(dir / "log.sphFlow.restart");
+    EXPECT_NE(log.find("Starting from time 0.002 "), std::string::npos) << log;
+    EXPECT_TRUE(fs::is_directory(dir / "0.002/fluid"));
+    EXPECT_FALSE(fs::exists(dir / ".0.002.old"));
+    EXPECT_TRUE(fs::is_directory(dir / "0.004/fluid"));
+    fs::remove_all(dir);
+}
+
 TEST(SphFlow, ResultsDoNotDependOnTheThreadCount)
 {
-    const fs::path one = makeCase("threads1", 0.04);
-    const fs::path two = makeCase("threads2", 0.04);
-    // Passive waiting: the two threads must not spin against other tests on a loaded machine.
-    ASSERT_EQ(run("OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1 " + bin + "/sphFlow -case " + one.string(), one / "log.sphFlow"), 0);
-    ASSERT_EQ(run("OMP_WAIT_POLICY=passive OMP_NUM_THREADS=2 " + bin + "/sphFlow -case " + two.string(), two / "log.sphFlow"), 0);
+    // The solver hands out work in chunks of 256 particles: with fewer, every thread count runs on one
+    // thread. 64 x 20 = 1280 particles are five chunks, which three threads cannot share evenly.
+    const std::string tank =
+        "dimension 2; dx 0.002;\n"
+        "tank { min (0 0 0); max (0.128 0.08 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.128 0.04 0); meniscus { height 8 [mm]; width 12 [mm]; } } }\n";
+    const double endTime = 0.004;  // a few steps: the sums differ from the first step if they depend on threads
+    const int threadCounts[] = {1, 2, 3};
+    std::vector<fs::path> cases;
+    for (const int threads : threadCounts)
+    {
+        const fs::path dir = makeCase("threads" + std::to_string(threads), endTime, tank);
+        writeFile(dir / "system/controlDict",
+                  controlDict(endTime).replace(controlDict(endTime).find("writeInterval 0.02"), 18, "writeInterval 0.004"));
+        // Passive waiting: the threads must not spin against other tests on a loaded machine.
+        ASSERT_EQ(run("OMP_WAIT_POLICY=passive OMP_NUM_THREADS=" + std::to_string(threads) + " " + bin + "/sphFlow -case " +
+                          dir.string(), dir / "log.sphFlow"), 0)
+            << readFile(dir / "log.sphFlow");
+        EXPECT_NE(readFile(dir / "log.sphFlow").find(" " + std::to_string(threads) + " threads)"), std::string::npos)
+            << readFile(dir / "log.sphFlow");
+        cases.push_back(dir);
+    }
+    ASSERT_GE(sph::readTimeFolder(cases[0], "0")[0].size(), 4u * 256u) << "too few particles for several chunks";
     // Every particle gathers its sums in a fixed order and reductions run over fixed chunks, so the
-    // results are identical, not merely close.
-    expectSameFields(one / "0.04/fluid", two / "0.04/fluid");
-    fs::remove_all(one);
-    fs::remove_all(two);
+    // results are identical, not merely close: the fields, the integrated works and the energy series.
+    for (std::size_t k = 1; k < cases.size(); ++k)
+    {
+        expectSameFields(cases[0] / "0.004/fluid", cases[k] / "0.004/fluid");
+        EXPECT_EQ(readFile(cases[0] / "0.004/uniform/time"), readFile(cases[k] / "0.004/uniform/time"));
+        const std::string energy = readFile(cases[0] / "postProcessing/energy/0/energy.dat");
+        EXPECT_FALSE(energy.empty());
+        EXPECT_TRUE(energy == readFile(cases[k] / "postProcessing/energy/0/energy.dat"))
+            << "energy.dat differs between 1 and " << threadCounts[k] << " threads";
+    }
+    for (const auto& dir : cases) fs::remove_all(dir);
 }
 
 TEST(SphFlow, StopAtWriteNowWritesAndStops)

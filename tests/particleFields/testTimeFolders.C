@@ -176,16 +176,52 @@ TEST(DistinctTimeName, KeepsPrecisionWithoutCollision)
 
 // -- listing and selecting
 
-// A crash between the two renames of an overwrite leaves only ".<name>.old": listing puts it back.
-TEST_F(TimeFoldersTest, ListTimesRecoversAnInterruptedOverwrite)
+// A crash between the two renames of an overwrite leaves only ".<name>.old". Listing leaves it where
+// it is: a reader (particlesToVTK) listing a case while sphFlow overwrites 0.4 sees exactly this state
+// between the writer's two renames, and a rename of its own would make the writer's second one fail.
+TEST_F(TimeFoldersTest, ListTimesLeavesAnInterruptedOverwriteAlone)
 {
     fs::create_directories(case_ / "0");
     fs::create_directories(case_ / ".0.4.old" / "fluid");
     fs::create_directories(case_ / ".0.4.writing");
     const auto times = sph::listTimes(case_);
-    EXPECT_EQ(names(times), (std::vector<std::string>{"0", "0.4"}));
-    EXPECT_TRUE(fs::exists(case_ / "0.4" / "fluid"));
+    EXPECT_EQ(names(times), std::vector<std::string>{"0"});
+    EXPECT_TRUE(fs::exists(case_ / ".0.4.old" / "fluid"));
+    EXPECT_FALSE(fs::exists(case_ / "0.4"));
+    EXPECT_TRUE(fs::exists(case_ / ".0.4.writing"));
+}
+
+// Where a run starts, nothing else writes the case: the backup is put back as the time it was.
+TEST_F(TimeFoldersTest, RecoverInterruptedWritesRestoresTheBackup)
+{
+    fs::create_directories(case_ / "0");
+    fs::create_directories(case_ / ".0.4.old" / "fluid");
+    std::ofstream(case_ / ".0.4.old" / "fluid" / "rho") << "the last complete 0.4\n";
+    fs::create_directories(case_ / ".0.4.writing");
+    ::testing::internal::CaptureStderr();
+    sph::recoverInterruptedWrites(case_);
+    const std::string warning = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(warning.find("0.4"), std::string::npos) << "the restore is not reported: '" << warning << "'";
+    EXPECT_EQ(names(sph::listTimes(case_)), (std::vector<std::string>{"0", "0.4"}));
+    EXPECT_TRUE(fs::is_regular_file(case_ / "0.4" / "fluid" / "rho"));
     EXPECT_FALSE(fs::exists(case_ / ".0.4.old"));
+}
+
+// A backup beside its complete folder (the overwrite finished, its clean-up did not) is not put back
+// over the newer folder; hidden folders that are no time's backup are left alone.
+TEST_F(TimeFoldersTest, RecoverInterruptedWritesKeepsCompleteFolders)
+{
+    fs::create_directories(case_ / "0.1" / "newer");
+    fs::create_directories(case_ / ".0.1.old" / "older");
+    fs::create_directories(case_ / ".cache.old");
+    fs::create_directories(case_ / ".old");
+    sph::recoverInterruptedWrites(case_);
+    EXPECT_TRUE(fs::exists(case_ / "0.1" / "newer"));
+    EXPECT_FALSE(fs::exists(case_ / "0.1" / "older"));
+    EXPECT_TRUE(fs::exists(case_ / ".0.1.old"));
+    EXPECT_TRUE(fs::exists(case_ / ".cache.old"));
+    EXPECT_FALSE(fs::exists(case_ / "cache"));
+    EXPECT_TRUE(fs::exists(case_ / ".old"));
 }
 
 TEST_F(TimeFoldersTest, ListTimesSortsNumericallyAndSkipsOthers)
@@ -198,10 +234,10 @@ TEST_F(TimeFoldersTest, ListTimesSortsNumericallyAndSkipsOthers)
     std::ofstream(case_ / "0.7") << "a file, not a time folder\n";
     const auto times = sph::listTimes(case_);
     // Sorted by value, not by name ("10" < "2" as strings, "1e-05" after "0.1"). A staging folder is
-    // no time, nor is the ".0.1.old" of an overwrite that completed (0.1 exists).
+    // no time, nor is an overwrite's backup ".0.1.old".
     EXPECT_EQ(names(times), (std::vector<std::string>{"0", "1e-05", "0.05", "0.1", "2", "10"}));
     ASSERT_EQ(times.size(), 6u);
-    EXPECT_TRUE(fs::exists(case_ / ".0.1.old"));  // left alone: 0.1 is complete
+    EXPECT_TRUE(fs::exists(case_ / ".0.1.old"));  // listing is read-only
     EXPECT_EQ(times[1].value, 1e-05);
     EXPECT_EQ(times[5].value, 10.0);
 }
@@ -237,6 +273,38 @@ TEST(SelectTimes, EndsMatchRoundedNames)
     EXPECT_EQ(names(sph::selectTimes(times, ":0.3", false, false)), (v{"0.1", "0.3"}));
     EXPECT_EQ(names(sph::selectTimes(times, "0.3", false, false)), v{"0.3"});
     EXPECT_EQ(names(sph::selectTimes(times, "0.30000000000000004:", false, false)), (v{"0.3", "0.5"}));
+}
+
+// startTime 2e-7 names the folder 2e-07: matched by value, not through a printed form of startTime
+// (std::to_string's six decimals make it "0.000000", which selects 0/).
+TEST(FindTime, MatchesTheFolderByValue)
+{
+    const std::vector<TimeDir> times{{0, "0"}, {2e-07, "2e-07"}, {1e-06, "1e-06"}};
+    const TimeDir* found = sph::findTime(times, 2e-7);
+    ASSERT_NE(found, nullptr);
+    EXPECT_EQ(found->name, "2e-07");
+    ASSERT_NE(sph::findTime(times, 0.0), nullptr);
+    EXPECT_EQ(sph::findTime(times, 0.0)->name, "0");
+    ASSERT_NE(sph::findTime(times, 1e-6), nullptr);
+    EXPECT_EQ(sph::findTime(times, 1e-6)->name, "1e-06");
+    // No folder between the ones there are, and no time is near 0 but 0 itself.
+    EXPECT_EQ(sph::findTime(times, 3e-7), nullptr);
+    EXPECT_EQ(sph::findTime(times, 1e-300), nullptr);
+    EXPECT_EQ(sph::findTime({}, 0.0), nullptr);
+}
+
+TEST(FindTime, ToleratesRoundingAndPicksTheNearest)
+{
+    // 0.1 + 0.2 is 0.30000000000000004: the folder "0.3" is that time.
+    const std::vector<TimeDir> times{{0.1, "0.1"}, {0.3, "0.3"}};
+    ASSERT_NE(sph::findTime(times, 0.1 + 0.2), nullptr);
+    EXPECT_EQ(sph::findTime(times, 0.1 + 0.2)->name, "0.3");
+    EXPECT_EQ(sph::findTime(times, 0.3 * (1 + 1e-9)), nullptr);  // a different time, not a rounding
+    // Names that took a raised timePrecision: each value finds its own folder.
+    const std::vector<TimeDir> close{{0.1, "0.1"}, {0.1000000000000001, "0.1000000000000001"}};
+    ASSERT_NE(sph::findTime(close, 0.1000000000000001), nullptr);
+    EXPECT_EQ(sph::findTime(close, 0.1000000000000001)->name, "0.1000000000000001");
+    EXPECT_EQ(sph::findTime(close, 0.1)->name, "0.1");
 }
 
 TEST(SelectTimes, BadRangeThrows)

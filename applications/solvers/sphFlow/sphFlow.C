@@ -38,6 +38,7 @@ struct StartPoint
 
 StartPoint readStart(const fs::path& caseDir, const ControlDict& control)
 {
+    recoverInterruptedWrites(caseDir);
     const auto times = listTimes(caseDir);
     if (times.empty()) throw IOError(caseDir.string(), 0, "", "no time folder to start from (run blockParticles first)");
     TimeDir chosen = times.front();
