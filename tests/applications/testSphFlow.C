@@ -251,6 +251,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ticWithoutSurface", "system/sphSchemes",
                  "#includeEtc \"caseDicts/sphSchemes/deltaSPH\"\npressureGradient { type tensileControl; }\n", "freeSurface"},
         BadInput{"endTimeTypo", "system/controlDict", controlDict(0.01, "endTimee 2;\n"), "endTime"},
+        // Nothing to run: refused before the run opens (and so truncates) its energy.dat.
+        BadInput{"endTimeNotAfterStartTime", "system/controlDict",
+                 "application sphFlow; startFrom startTime; startTime 0; endTime 0; deltaT 1e-4;"
+                 " writeControl adjustableRunTime; writeInterval 0.05;\n", "endTime 0 is not after startTime 0"},
         BadInput{"writeControl", "system/controlDict",
                  "application sphFlow; endTime 0.1; deltaT 1e-4; writeControl sometimes; writeInterval 0.05;\n", "adjustableRunTime"},
         BadInput{"negativeSpeedOfSound", "constant/transportProperties", "rho0 1000; nu 1e-6; c0 -10;\n", "c0"},

@@ -277,9 +277,11 @@ TEST(SelectTimes, EndsMatchRoundedNames)
 
 // startTime 2e-7 names the folder 2e-07: matched by value, not through a printed form of startTime
 // (std::to_string's six decimals make it "0.000000", which selects 0/).
-TEST(FindTime, MatchesTheFolderByValue)
+TEST_F(TimeFoldersTest, FindTimeMatchesTheFolderByValue)
 {
-    const std::vector<TimeDir> times{{0, "0"}, {2e-07, "2e-07"}, {1e-06, "1e-06"}};
+    for (const char* d : {"0", "2e-07", "1e-06"}) fs::create_directories(case_ / d);
+    const std::vector<TimeDir> times = sph::listTimes(case_);
+    ASSERT_EQ(times.size(), 3u);
     const TimeDir* found = sph::findTime(times, 2e-7);
     ASSERT_NE(found, nullptr);
     EXPECT_EQ(found->name, "2e-07");
