@@ -47,13 +47,15 @@ StartPoint readStart(const fs::path& caseDir, const ControlDict& control)
     if (control.startFrom == ControlDict::StartFrom::latestTime) chosen = times.back();
     else if (control.startFrom == ControlDict::StartFrom::startTime)
     {
-        const auto sel = selectTimes(times, std::to_string(control.startTime), false, false);
-        if (sel.empty())
+        // By value, not by a printed name: startTime 2e-7 is folder 2e-07, never 0.
+        const TimeDir* match = findTime(times, control.startTime);
+        if (!match)
         {
-            throw IOError(control.file.string(), 0, "startTime",
-                          "no time folder for startTime " + std::to_string(control.startTime));
+            std::ostringstream os;
+            os << "no time folder for startTime " << std::setprecision(17) << control.startTime;
+            throw IOError(control.file.string(), 0, "startTime", os.str());
         }
-        chosen = sel.front();
+        chosen = *match;
     }
     StartPoint s;
     s.name = chosen.name;

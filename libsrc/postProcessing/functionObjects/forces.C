@@ -19,17 +19,17 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const FunctionOb
         {
             std::string valid;
             for (const auto& n : names) valid += " " + n;
-            throw IOError(dict.file(), dict.entry("patches").line, "patches", "unknown patch '" + p + "': valid patches are" + valid);
+            failKeyword(dict, "patches", "unknown patch '" + p + "': valid patches are" + valid);
         }
         sides_.push_back(static_cast<int>(it - names.begin()));
     }
-    if (sides_.empty()) throw IOError(dict.file(), dict.entry("patches").line, "patches", "expected at least one patch");
+    if (sides_.empty()) failKeyword(dict, "patches", "expected at least one patch");
     const auto c = dict.getVectorOr("CofR", {0, 0, 0});
     CofR_ = vector(c[0], c[1], c[2]);
     if (dict.found("box"))
     {
         const auto box = readVectorList(dict, "box");
-        if (box.size() != 2) throw IOError(dict.file(), dict.entry("box").line, "box", "expected two points ((min) (max))");
+        if (box.size() != 2) failKeyword(dict, "box", "expected two points ((min) (max))");
         boxMin_ = box[0];
         boxMax_ = box[1];
         hasBox_ = true;

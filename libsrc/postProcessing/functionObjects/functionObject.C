@@ -17,6 +17,18 @@ std::map<std::string, FunctionObject::Constructor>& FunctionObject::registry()
 
 void registerBuiltInFunctionObjects();  // functionObjectTypes.C
 
+std::string FunctionObject::scopedKeyword(const Dictionary& dict, const std::string& key)
+{
+    return dict.name().empty() ? key : dict.name() + "/" + key;
+}
+
+void FunctionObject::failKeyword(const Dictionary& dict, const std::string& key, const std::string& message)
+{
+    const bool present = dict.found(key);
+    throw IOError(present ? dict.entry(key).file : dict.file(), present ? dict.entry(key).line : dict.line(),
+                  scopedKeyword(dict, key), message);
+}
+
 void FunctionObject::addType(const std::string& type, Constructor constructor)
 {
     registry()[type] = std::move(constructor);
@@ -46,8 +58,7 @@ FunctionObject::FunctionObject(std::string name, const Dictionary& dict, const F
         dict.getWordFromOr("writeControl", {"timeStep", "runTime", "writeTime", "onEnd", "adjustableRunTime"}, "timeStep");
     if (control == "adjustableRunTime")
     {
-        throw IOError(dict.file(), dict.entry("writeControl").line, "writeControl",
-                      "function objects do not adjust the time step (landing on their times would change the "
+        failKeyword(dict, "writeControl", "function objects do not adjust the time step (landing on their times would change the "
                       "step sequence and the result): use runTime, which writes at the first step at or after "
                       "each interval");
     }
@@ -58,19 +69,19 @@ FunctionObject::FunctionObject(std::string name, const Dictionary& dict, const F
     if (control_ == WriteControl::timeStep)
     {
         interval_ = static_cast<double>(dict.getLabelOr("writeInterval", 1));
-        if (interval_ < 1) throw IOError(dict.file(), dict.entry("writeInterval").line, "writeInterval", "expected at least 1 step");
+        if (interval_ < 1) failKeyword(dict, "writeInterval", "expected at least 1 step");
     }
     else if (control_ == WriteControl::runTime)
     {
         if (!dict.found("writeInterval"))
-            throw IOError(dict.file(), dict.line(), "writeInterval", "runTime needs a writeInterval in seconds");
+            failKeyword(dict, "writeInterval", "runTime needs a writeInterval in seconds");
         interval_ = dict.getScalar("writeInterval");
-        if (!(interval_ > 0)) throw IOError(dict.file(), dict.entry("writeInterval").line, "writeInterval", "expected a positive time");
+        if (!(interval_ > 0)) failKeyword(dict, "writeInterval", "expected a positive time");
     }
     timeStart_ = dict.getScalarOr("timeStart", -HUGE_VAL);
     timeEnd_ = dict.getScalarOr("timeEnd", HUGE_VAL);
     if (timeEnd_ < timeStart_)
-        throw IOError(dict.file(), dict.entry("timeEnd").line, "timeEnd", "expected timeEnd >= timeStart");
+        failKeyword(dict, "timeEnd", "expected timeEnd >= timeStart");
 }
 
 fs::path FunctionObject::outputDir() const
@@ -111,7 +122,7 @@ std::vector<vector> FunctionObject::readVectorList(const Dictionary& dict, const
 {
     const Dictionary::Entry& e = dict.entry(key);
     const std::string expected = "a list of points ((x y z) ...)";
-    auto fail = [&](const std::string& what) { throw IOError(e.file, e.line, key, "expected " + expected + ", " + what); };
+    auto fail = [&](const std::string& what) { throw IOError(e.file, e.line, scopedKeyword(dict, key), "expected " + expected + ", " + what); };
     const auto& v = e.value;
     auto isPunct = [&](std::size_t k, char c) {
         return k < v.size() && v[k].kind == Token::Kind::punctuation && v[k].text == std::string(1, c);

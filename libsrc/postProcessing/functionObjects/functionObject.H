@@ -77,6 +77,7 @@ public:
     static std::vector<std::string> typeNames();
     static std::unique_ptr<FunctionObject> New(const std::string& name, const Dictionary& dict,
                                                const FunctionObjectContext& context);
+    static std::string scopedKeyword(const Dictionary& dict, const std::string& key);
 
 protected:
     // One row (or one sample) at view.time().
@@ -86,6 +87,9 @@ protected:
     // A list of vectors ((x y z) (x y z) ...), or of points (x y) in 2D, with a unit in brackets allowed
     // after each; errors name the file, line and keyword.
     static std::vector<vector> readVectorList(const Dictionary& dict, const std::string& key);
+    // An IOError at `key`'s entry (the dictionary's own line when it is missing), named as the
+    // dictionary names its keywords (scopedKeyword: "wallProbes/fields").
+    [[noreturn]] static void failKeyword(const Dictionary& dict, const std::string& key, const std::string& message);
 
 private:
     enum class WriteControl { timeStep, runTime, writeTime, onEnd };

@@ -9,7 +9,7 @@ FunctionObjectList::FunctionObjectList(const Dictionary& functions, const Functi
     {
         if (!functions.isDict(name))
         {
-            throw IOError(functions.file(), functions.entry(name).line, name,
+            throw IOError(functions.file(), functions.entry(name).line, FunctionObject::scopedKeyword(functions, name),
                           "expected a function object sub-dictionary { type ...; }");
         }
         objects_.push_back(FunctionObject::New(name, functions.subDict(name), context));

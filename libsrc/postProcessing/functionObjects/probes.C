@@ -13,18 +13,17 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const FunctionOb
 {
     locations_ = readVectorList(dict, "probeLocations");
     fields_ = dict.getWordList("fields");
-    if (fields_.empty()) throw IOError(dict.file(), dict.entry("fields").line, "fields", "expected at least one of p U kernelSum");
+    if (fields_.empty()) failKeyword(dict, "fields", "expected at least one of p U kernelSum");
     for (const std::string& f : fields_)
     {
         if (f != "p" && f != "U" && f != "kernelSum")
         {
-            throw IOError(dict.file(), dict.entry("fields").line, "fields",
-                          "unknown field '" + f + "': valid fields are p U kernelSum");
+            failKeyword(dict, "fields", "unknown field '" + f + "': valid fields are p U kernelSum");
         }
     }
     minKernelSum_ = dict.getScalarOr("minKernelSum", 0.5);
     if (!(minKernelSum_ >= 0 && minKernelSum_ < 1))
-        throw IOError(dict.file(), dict.entry("minKernelSum").line, "minKernelSum", "expected a value in [0, 1)");
+        failKeyword(dict, "minKernelSum", "expected a value in [0, 1)");
     const auto dir = outputDir();
     for (const std::string& f : fields_)
     {

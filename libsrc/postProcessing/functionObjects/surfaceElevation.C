@@ -14,7 +14,7 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
     locations_ = readVectorList(dict, "gaugeLocations");
     minKernelSum_ = dict.getScalarOr("minKernelSum", 0.5);
     if (!(minKernelSum_ > 0 && minKernelSum_ < 1))
-        throw IOError(dict.file(), dict.entry("minKernelSum").line, "minKernelSum", "expected a value in (0, 1)");
+        failKeyword(dict, "minKernelSum", "expected a value in (0, 1)");
     file_ = std::make_unique<FunctionObjectFile>(outputDir() / "height", context.precision);
     std::ostringstream os;
     os.precision(file_->stream().precision());
