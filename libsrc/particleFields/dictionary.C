@@ -333,8 +333,30 @@ std::string readFileText(const fs::path& file, const std::string& fromFile, int 
     return text.str();
 }
 
-bool matchesPattern(const std::string& patternKeyword, const std::string& key)
+// std::regex matches by recursion, about one level per character of the keyword, so a keyword of
+// some 20000 characters overflows the stack. Keywords are names: this is far beyond any real one.
+constexpr std::size_t maxRegexMatchLength = 1024;
+
+// A keyword or pattern cut for a message: a 20000-character keyword would bury the message.
+std::string shortened(const std::string& text)
 {
+    constexpr std::size_t shown = 40;
+    return text.size() <= shown ? text : text.substr(0, shown) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+// file and line: where the error is reported (the pattern, or the #remove that uses it).
+bool matchesPattern(const std::string& patternKeyword, const std::string& key, const std::string& file, int line)
+{
+    if (key.size() > maxRegexMatchLength || patternKeyword.size() > maxRegexMatchLength)
+    {
+        const bool keyTooLong = key.size() > maxRegexMatchLength;
+        throw IOError(file, line, shortened(keyTooLong ? key : patternKeyword),
+                      std::string(keyTooLong ? "the keyword '" + shortened(key) + "' is too long to match against"
+                                             : "the keyword '" + shortened(key) + "' cannot be matched against") +
+                          " the regular expression " + shortened(patternKeyword) +
+                          ": regular expressions and the keywords they match must have at most " +
+                          std::to_string(maxRegexMatchLength) + " characters");
+    }
     try
     {
         return std::regex_match(key, std::regex(patternKeyword.substr(1, patternKeyword.size() - 2)));
@@ -348,6 +370,11 @@ bool matchesPattern(const std::string& patternKeyword, const std::string& key)
 } // namespace
 
 // ------------------------------------------------------------------------------------- parser
+
+// Sub-dictionaries, lists and #include files nested deeper than this are an error. The parser (and
+// copying, writing, destroying a dictionary) recurses once per level, so a file nested some 7000 deep
+// would overflow the stack; real cases nest a few levels.
+constexpr int maxNestingDepth = 256;
 
 class DictionaryParser
 {
@@ -483,6 +510,28 @@ private:
     };
 
     std::vector<std::string> includeChain_;  // canonical paths of the files being read, outermost first
+    int depth_ = 0;  // sub-dictionaries and #include files open now, across included files
+
+    // Counts a nesting level for the lifetime of a scope.
+    class NestingLevel
+    {
+    public:
+        NestingLevel(int& depth, const std::string& file, int line, const std::string& keyword, const std::string& what)
+            : depth_(depth)
+        {
+            if (depth_ >= maxNestingDepth)
+                throw IOError(file, line, keyword,
+                              what + " nested deeper than " + std::to_string(maxNestingDepth) +
+                                  " levels: expected at most " + std::to_string(maxNestingDepth) + " levels of nesting");
+            ++depth_;
+        }
+        ~NestingLevel() { --depth_; }
+        NestingLevel(const NestingLevel&) = delete;
+        NestingLevel& operator=(const NestingLevel&) = delete;
+
+    private:
+        int& depth_;
+    };
 
     static std::string macroPath(const std::string& word)
     {
@@ -538,6 +587,9 @@ private:
         if (isPunct(src.peek(), '{'))
         {
             const Token& open = src.take();
+            const NestingLevel level(depth_, src.file, open.line, childName(dict.name_, entry.keyword),
+                                     "sub-dictionary '" + entry.keyword + "' opened at line " + std::to_string(open.line) +
+                                         " is");
             auto sub = std::make_unique<Dictionary>(childName(dict.name_, entry.keyword), src.file, key.line);
             sub->parent_ = &dict;
             const long closeEnd = parseBody(src, *sub, &open);
@@ -601,6 +653,14 @@ private:
                                   "missing ';' after the value of keyword '" + entry.keyword + "' (found '{')");
                 if (c == '(' || c == '[' || c == '{')
                 {
+                    // Values are read without recursion here; the same limit spares any reader that walks
+                    // a list level by level.
+                    if (open.size() >= static_cast<std::size_t>(maxNestingDepth))
+                        throw IOError(src.file, t.line, keyword,
+                                      "the '" + t.text + "' of line " + std::to_string(t.line) + " in the value of keyword '" +
+                                          entry.keyword + "' is nested deeper than " + std::to_string(maxNestingDepth) +
+                                          " levels: expected at most " + std::to_string(maxNestingDepth) +
+                                          " levels of brackets");
                     open.push_back(&t);
                 }
                 else if (c == ')' || c == ']' || c == '}')
@@ -712,7 +772,7 @@ private:
             const Token& what = src.take();
             if (isWordOrString(what))
             {
-                removeKeyword(dict, what);
+                removeKeyword(dict, what, src.file);
                 return;
             }
             if (!isPunct(what, '('))
@@ -726,7 +786,7 @@ private:
                 if (isPunct(k, ')')) return;
                 if (!isWordOrString(k))
                     throw IOError(src.file, k.line, t.text, "expected a keyword in the #remove list, found '" + k.text + "'");
-                removeKeyword(dict, k);
+                removeKeyword(dict, k, src.file);
             }
         }
         throw IOError(src.file, t.line, t.text,
@@ -734,7 +794,7 @@ private:
     }
 
     // A word removes that keyword; a quoted string is a regular expression over the keywords.
-    static void removeKeyword(Dictionary& dict, const Token& k)
+    static void removeKeyword(Dictionary& dict, const Token& k, const std::string& file)
     {
         auto& entries = dict.entries_;
         if (k.kind == Token::Kind::word)
@@ -746,7 +806,7 @@ private:
         const std::string pattern = quoted(k.text);
         entries.erase(std::remove_if(entries.begin(), entries.end(),
                                      [&](const Entry& e) {
-                                         return e.keyword == pattern || matchesPattern(pattern, e.keyword);
+                                         return e.keyword == pattern || matchesPattern(pattern, e.keyword, file, k.line);
                                      }),
                       entries.end());
     }
@@ -762,6 +822,7 @@ private:
             throw IOError(src.file, t.line, t.text, "#include loop: " + chain + id);
         }
         const std::string text = readFileText(path, src.file, t.line);
+        const NestingLevel level(depth_, src.file, t.line, t.text, "#include of '" + path.string() + "' is");
         includeChain_.push_back(id);
         parseText(text, path.string(), dict, false, true);
         includeChain_.pop_back();
@@ -850,7 +911,7 @@ const Entry* Dictionary::findEntry(const std::string& key) const
         if (e.keyword == key) return &e;
     // Quoted keywords are regular expressions (OpenFOAM's ".*" in boundaryField); the last one wins.
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
-        if (isPattern(it->keyword) && matchesPattern(it->keyword, key)) return &*it;
+        if (isPattern(it->keyword) && matchesPattern(it->keyword, key, it->file, it->line)) return &*it;
     return nullptr;
 }
 
@@ -878,8 +939,11 @@ const Entry& Dictionary::entry(const std::string& key) const
     std::string message = "keyword '" + key + "' is undefined in " +
                           (name_.empty() ? "the top level of " + file_ : "dictionary '" + name_ + "'");
     const std::string near = nearestWord(key, keys());
-    if (!near.empty()) message += "; did you mean '" + near + "'?";
-    throw IOError(file_, line_, childName(name_, key), message);
+    if (near.empty()) throw IOError(file_, line_, childName(name_, key), message);
+    // The misspelled entry is where the user has to look, not the dictionary's first line.
+    const Entry* misspelled = findEntry(near);
+    message += "; did you mean '" + near + "'?";
+    throw IOError(misspelled->file, misspelled->line, childName(name_, key), message);
 }
 
 const Dictionary& Dictionary::subDict(const std::string& key) const

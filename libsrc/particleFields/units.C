@@ -135,6 +135,10 @@ private:
             const char* start = text_.c_str() + pos_;
             char* end = nullptr;
             const double value = std::strtod(start, &end);
+            // strtod reads nothing from "." followed by a letter ("m.s"): without this the parser would
+            // not advance and loop forever.
+            if (end == start)
+                fail("'.' does not start a number here; to multiply units write '*' or a space, as in 'm*s'");
             pos_ += static_cast<std::size_t>(end - start);
             return value;  // "1/s"
         }

@@ -805,3 +805,94 @@ TEST(Dictionary, SetAndRemoveEditEntries)
     EXPECT_FALSE(d.remove("b"));
     EXPECT_FALSE(d.found("b"));
 }
+
+// ------------------------------------------------------------------- pathological input (issue 10)
+
+// Nesting some 7000 deep overflowed the stack of the recursive parser: now an error at the line of
+// the first level too many.
+TEST(Dictionary, DeepNestingIsAnErrorNotACrash)
+{
+    auto nestedDicts = [](int depth) {
+        std::string text;
+        for (int i = 0; i < depth; ++i) text += "a\n{\n";
+        text += "x 1;\n";
+        for (int i = 0; i < depth; ++i) text += "}\n";
+        return text;
+    };
+    EXPECT_NO_THROW(Dictionary::parse(nestedDicts(256), "test.dict"));  // the limit itself reads
+    for (int depth : {257, 7000})
+    {
+        const IOError e = parseError(nestedDicts(depth));
+        EXPECT_EQ(e.file(), "test.dict");
+        EXPECT_EQ(e.line(), 2 * 257);  // the '{' of level 257
+        EXPECT_TRUE(contains(e.message(), "nested deeper than 256 levels")) << e.what();
+        EXPECT_EQ(e.keyword().substr(0, 4), "a/a/");
+    }
+
+    auto nestedList = [](int depth) { return "v\n" + std::string(depth, '(') + "1" + std::string(depth, ')') + ";\n"; };
+    EXPECT_NO_THROW(Dictionary::parse(nestedList(256), "test.dict"));
+    const IOError e = parseError(nestedList(7000));
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.keyword(), "v");
+    EXPECT_TRUE(contains(e.message(), "nested deeper than 256 levels")) << e.what();
+}
+
+TEST_F(DictionaryFiles, DeepIncludeChainIsAnError)
+{
+    // include0 includes include1, ... : 300 distinct files, no loop, but deeper than the limit.
+    for (int i = 0; i < 300; ++i)
+        write("include" + std::to_string(i), i + 1 < 300 ? "#include \"include" + std::to_string(i + 1) + "\"\n" : "x 1;\n");
+    const IOError e = ioErrorOf([&] { Dictionary::read(dir_ / "include0"); });
+    EXPECT_TRUE(contains(e.message(), "nested deeper than 256 levels")) << e.what();
+    EXPECT_TRUE(contains(e.file(), "include256")) << e.what();
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.keyword(), "#include");
+}
+
+// std::regex recurses once per character: a 20000-character keyword matched by a #remove pattern
+// overflowed the stack.
+TEST(Dictionary, RegexAgainstAHugeKeywordIsAnErrorNotACrash)
+{
+    const std::string huge(20000, 'a');
+    const IOError e = parseError("short 1;\n" + huge + " 1;\n#remove \"a.*\"\n");
+    EXPECT_EQ(e.file(), "test.dict");
+    EXPECT_EQ(e.line(), 3);  // the #remove
+    EXPECT_TRUE(contains(e.message(), "too long to match against the regular expression")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "at most 1024 characters")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "20000 characters")) << e.what();
+    EXPECT_LT(e.message().size(), 400u) << "the keyword is shortened in the message";
+
+    // A pattern entry looked up with a huge keyword (from a $macro) fails the same way, at the pattern.
+    const IOError lookup = parseError("\"b.*\" 1;\nc $" + std::string(20000, 'b') + ";\n");
+    EXPECT_EQ(lookup.line(), 1);
+    EXPECT_TRUE(contains(lookup.message(), "too long to match")) << lookup.what();
+
+    // Keywords up to the limit still match.
+    const Dictionary d = Dictionary::parse(std::string(1024, 'a') + " 1;\nb 2;\n#remove \"a.*\"\n");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"b"}));
+}
+
+// A required keyword misspelled in the file was reported at the dictionary's first line.
+TEST_F(DictionaryFiles, MissingKeywordIsReportedAtTheMisspelledEntry)
+{
+    const Dictionary d = Dictionary::parse("a 1;\nb 2;\n\nhydrostatc no;\ntank\n{\n    min (0 0 0);\n    maxx (1 1 1);\n}\n",
+                                           "blockParticlesDict");
+    IOError e = ioErrorOf([&] { d.getBool("hydrostatic"); });
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.file(), "blockParticlesDict");
+    EXPECT_EQ(e.keyword(), "hydrostatic");
+    EXPECT_TRUE(contains(e.message(), "did you mean 'hydrostatc'?")) << e.what();
+    e = ioErrorOf([&] { d.subDict("tank").getVector("max"); });
+    EXPECT_EQ(e.line(), 8);
+    EXPECT_EQ(e.keyword(), "tank/max");
+    // Written in an included file: that file and its line.
+    write("common", "\n\nendTme 1;\n");
+    const fs::path file = write("controlDict", "#include \"common\"\ndeltaT 1;\n");
+    const Dictionary c = Dictionary::read(file);
+    e = ioErrorOf([&] { c.getScalar("endTime"); });
+    EXPECT_EQ(e.file(), (dir_ / "common").string());
+    EXPECT_EQ(e.line(), 3);
+    // With nothing near, the dictionary's own line as before.
+    e = ioErrorOf([&] { d.getScalar("somethingElse"); });
+    EXPECT_EQ(e.line(), 1);
+}

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 using sph::Dictionary;
 using sph::IOError;
@@ -125,4 +126,41 @@ TEST(Units, DictionaryValuesCarryUnits)
         EXPECT_NE(e.message().find("unknown unit 'furlong'"), std::string::npos) << e.what();
     }
     EXPECT_THROW(Dictionary::parse("open 1 [mm;\n"), IOError);  // "[mm" without its ']'
+}
+
+// A '.' that does not start a number ("m.s") made the parser loop forever without advancing.
+TEST(Units, DotThatStartsNoNumberIsAnError)
+{
+    for (const char* unit : {"m.s", "cm.m", "m.s^-1", "m."})
+    {
+        try
+        {
+            unitFactor(unit);
+            ADD_FAILURE() << "expected std::invalid_argument for '" << unit << "'";
+        }
+        catch (const std::invalid_argument& e)
+        {
+            EXPECT_NE(std::string(e.what()).find("'.'"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(unit), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_DOUBLE_EQ(unitFactor(".5 m"), 0.5);  // a '.' that does start a number still reads
+
+    const Dictionary d = Dictionary::parse("dx 0.01 [m.s];\nlength 1 [cm.m];\nc0 25 [m.s^-1];\n", "transportProperties");
+    const std::pair<const char*, int> cases[] = {{"dx", 1}, {"length", 2}, {"c0", 3}};
+    for (const auto& [key, line] : cases)
+    {
+        try
+        {
+            d.getScalar(key);
+            ADD_FAILURE() << "expected an IOError for " << key;
+        }
+        catch (const IOError& e)
+        {
+            EXPECT_EQ(e.file(), "transportProperties");
+            EXPECT_EQ(e.line(), line);
+            EXPECT_EQ(e.keyword(), key);
+            EXPECT_NE(e.message().find("'.' does not start a number"), std::string::npos) << e.what();
+        }
+    }
 }
