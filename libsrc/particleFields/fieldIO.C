@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <cstring>
 #include <fstream>
@@ -57,6 +59,9 @@ std::string formatScalar(double v, int precision)
 {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    // Near the largest double, rounding to a few digits can overflow ("1.8e+308" at 3 digits), which
+    // the reader refuses as non-finite: write those few values exactly instead.
+    if (std::isfinite(v) && !std::isfinite(std::strtod(buf, nullptr))) std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
 
@@ -74,6 +79,9 @@ public:
     }
 
     [[noreturn]] void fail(const std::string& what) const { throw IOError(file_, line(), "", what); }
+    [[noreturn]] void failAt(int line, const std::string& what) const { throw IOError(file_, line, "", what); }
+
+    std::size_t bytesLeft() const { return text_.size() - pos_; }
 
     int line() const { return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(pos_), '\n')); }
 
@@ -152,6 +160,9 @@ public:
         char* end = nullptr;
         const double v = std::strtod(begin, &end);
         if (end == begin) fail("expected a number, found '" + text_.substr(pos_, 12) + "'");
+        // strtod reads "nan", "inf" and overflows to inf; a field holding one would poison the run.
+        if (!std::isfinite(v))
+            fail("expected a finite number, found '" + text_.substr(pos_, static_cast<std::size_t>(end - begin)) + "'");
         pos_ += static_cast<std::size_t>(end - begin);
         return v;
     }
@@ -162,25 +173,65 @@ private:
     std::size_t pos_ = 0;
 };
 
+// The first non-finite component of a binary item (-1 when all are finite); labels are integers.
+int nonFiniteComponent(double x) { return std::isfinite(x) ? -1 : 0; }
+int nonFiniteComponent(const vector& x)
+{
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(x[k])) return k;
+    return -1;
+}
+int nonFiniteComponent(label) { return -1; }
+
 // Reads "N ( items )" or "N{item}" in ascii or binary; readItem parses one ascii item into out[k].
 template<class T, int nComponents>
 std::vector<T> readList(FieldReader& in, bool binary, const std::function<T(FieldReader&)>& readItem)
 {
+    in.skipSpaceAndComments();
+    const int countLine = in.line();
     const long n = in.readCount();
-    std::vector<T> out(static_cast<std::size_t>(n));
+    const auto count = static_cast<std::size_t>(n);
     if (in.peekChar() == '{')
     {
         in.expect('{');
         const T v = readItem(in);
         in.expect('}');
-        std::fill(out.begin(), out.end(), v);
-        return out;
+        try
+        {
+            return std::vector<T>(count, v);
+        }
+        catch (const std::exception&)  // std::bad_alloc or std::length_error: the count, not the memory, is wrong
+        {
+            in.failAt(countLine, "the uniform list's count " + std::to_string(n) + " is too large to hold in memory");
+        }
     }
     in.expect('(');
+    // Every item takes at least one byte of the file, sizeof(T) in binary: a larger count is a damaged
+    // file, and allocating for it would fail with a bare std::bad_alloc naming nothing.
+    const std::size_t bytesPerItem = binary ? sizeof(T) : 1;
+    if (count > in.bytesLeft() / bytesPerItem)
+    {
+        in.failAt(countLine, "the list's count " + std::to_string(n) + " needs at least " +
+                                 (binary ? std::to_string(bytesPerItem) + " bytes" : std::string("one byte")) +
+                                 " per item, but only " + std::to_string(in.bytesLeft()) +
+                                 " bytes are left in the file: expected a count of at most " +
+                                 std::to_string(in.bytesLeft() / bytesPerItem));
+    }
+    std::vector<T> out(count);
     if (binary)
     {
-        if (n > 0) in.readRaw(out.data(), static_cast<std::size_t>(n) * sizeof(T));
+        if (n > 0) in.readRaw(out.data(), count * sizeof(T));
         static_assert(sizeof(T) % nComponents == 0);
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            if (const int k = nonFiniteComponent(out[i]); k >= 0)
+            {
+                const double x = reinterpret_cast<const double*>(&out[i])[k];
+                in.failAt(countLine, "element " + std::to_string(i) + (nComponents > 1 ? " (component " + std::to_string(k) + ")" : std::string()) +
+                                         " of the binary list is " + (std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf") +
+                                         ": expected finite values");
+            }
+        }
     }
     else
     {

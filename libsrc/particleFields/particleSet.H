@@ -59,4 +59,14 @@ private:
     std::map<std::string, std::vector<label>> labels_;
 };
 
+struct Tank;  // caseProperties.H
+
+// Checks a particle set before it is used, and throws IOError naming `where` (the folder or whatever
+// the set came from) and the field when: fields have different lengths, a scalar or vector value is
+// not finite, a mass (field "m") is not positive, two particles have the same "id" (both indices are
+// named), or, with a tank, a particle lies outside the tank's box beyond a wall side (periodic and
+// open sides do not hold particles in; 1e-9 of the box's size is allowed for rounding). Fields a set
+// lacks are not checked.
+void checkParticleSet(const ParticleSet& set, const std::string& where, const Tank* tank);
+
 } // namespace sph

@@ -1,5 +1,6 @@
 // Field files: ascii and binary round trips of scalar, vector and label fields and of whole particle
 // sets, the FoamFile header, the uniform list form, and the errors a damaged file must raise.
+#include "caseProperties.H"
 #include "dictionary.H"
 #include "fieldIO.H"
 #include "particleSet.H"
@@ -163,10 +164,8 @@ IOError expectIOError(F f, const fs::path& file)
 
 TEST_F(FieldIOTest, BinaryScalarRoundTripIsBitExact)
 {
-    std::vector<double> v = awkwardScalars();
-    v.push_back(std::numeric_limits<double>::infinity());
-    v.push_back(-std::numeric_limits<double>::infinity());
-    v.push_back(std::numeric_limits<double>::quiet_NaN());  // NaN != NaN, hence the bitwise comparison
+    // Non-finite values are refused on read (NonFiniteInBinaryListRaises).
+    const std::vector<double> v = awkwardScalars();
     sph::writeScalarField(dir_ / "rho", v, binaryOptions());
     ParticleSet set;
     sph::readFieldFile(dir_ / "rho", set);
@@ -277,13 +276,8 @@ TEST_F(FieldIOTest, AsciiScalarRoundTripWithinPrecision)
         ASSERT_EQ(r.size(), v.size());
         for (std::size_t i = 0; i < v.size(); ++i)
         {
-            if (std::abs(v[i]) == std::numeric_limits<double>::max() && std::isinf(r[i]))
-            {
-                // DBL_MAX rounded up to p digits (1.8e+308 at p = 3) overflows to infinity on read;
-                // the sign must survive.
-                EXPECT_EQ(std::signbit(r[i]), std::signbit(v[i])) << "precision " << precision;
-                continue;
-            }
+            // DBL_MAX rounded up to p digits (1.8e+308 at p = 3) would overflow to infinity, which the
+            // reader refuses: the writer writes it exactly instead, so it reads back.
             EXPECT_NEAR(r[i], v[i], asciiTolerance(v[i], precision)) << "item " << i << ", precision " << precision;
             EXPECT_EQ(std::signbit(r[i]), std::signbit(v[i])) << "item " << i << " lost its sign";  // -0.0 stays -0
         }
@@ -556,4 +550,211 @@ TEST(FieldIO, ParseWriteFormat)
     EXPECT_EQ(sph::parseWriteFormat("ascii"), WriteFormat::ascii);
     EXPECT_EQ(sph::parseWriteFormat("binary"), WriteFormat::binary);
     EXPECT_THROW(sph::parseWriteFormat("Binary"), std::invalid_argument);
+}
+
+// -- counts and values a damaged or hand-edited file may hold (issue 10)
+
+namespace
+{
+int lineOfText(const std::string& text, const std::string& what)
+{
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find(what)), '\n'));
+}
+} // namespace
+
+// A huge binary count ended in a bare std::bad_alloc naming no file.
+TEST_F(FieldIOTest, HugeListCountRaisesNamingTheFile)
+{
+    const fs::path file = dir_ / "rho";
+    sph::writeScalarField(file, {1.0, 2.0, 3.0}, binaryOptions());
+    std::string text = readText(file);
+    const auto open = text.find("3\n(");
+    ASSERT_NE(open, std::string::npos);
+    for (const char* count : {"1000000000000000", "9223372036854775807"})
+    {
+        std::string edited = text;
+        edited.replace(open, 1, count);
+        writeText(file, edited);
+        ParticleSet set;
+        const IOError e = expectIOError([&] { sph::readFieldFile(file, set); }, file);
+        EXPECT_EQ(e.line(), lineOfText(edited, std::string(count) + "\n("));
+        EXPECT_NE(e.message().find(std::string("count ") + count), std::string::npos) << e.what();
+        EXPECT_NE(e.message().find("bytes are left in the file"), std::string::npos) << e.what();
+    }
+    // ascii: each item takes a byte at least.
+    writeText(file, fieldText("ascii", "scalarField", "rho", "1000000000000000\n(\n1\n2\n)"));
+    ParticleSet set;
+    IOError e = expectIOError([&] { sph::readFieldFile(file, set); }, file);
+    EXPECT_NE(e.message().find("bytes are left in the file"), std::string::npos) << e.what();
+    // A uniform list holds no items in the file: beyond what memory can index, an error naming the file.
+    writeText(file, fieldText("ascii", "scalarField", "rho", "4000000000000000000{1}"));
+    e = expectIOError([&] { sph::readFieldFile(file, set); }, file);
+    EXPECT_NE(e.message().find("too large"), std::string::npos) << e.what();
+}
+
+// "nan" and "inf" were read as values.
+TEST_F(FieldIOTest, NonFiniteInAsciiListRaises)
+{
+    const fs::path file = dir_ / "rho";
+    for (const char* bad : {"nan", "NaN", "inf", "-inf", "Infinity", "1e999"})
+    {
+        const std::string text = fieldText("ascii", "scalarField", "rho", std::string("3\n(\n1\n") + bad + "\n3\n)");
+        writeText(file, text);
+        ParticleSet set;
+        const IOError e = expectIOError([&] { sph::readFieldFile(file, set); }, file);
+        EXPECT_EQ(e.line(), lineOfText(text, std::string("\n") + bad) + 1) << bad;
+        EXPECT_NE(e.message().find("expected a finite number, found '" + std::string(bad) + "'"), std::string::npos) << e.what();
+    }
+    const fs::path u = dir_ / "U";
+    const std::string text = fieldText("ascii", "vectorField", "U", "2\n(\n(1 2 3)\n(4 nan 6)\n)");
+    writeText(u, text);
+    ParticleSet set;
+    const IOError e = expectIOError([&] { sph::readFieldFile(u, set); }, u);
+    EXPECT_EQ(e.line(), lineOfText(text, "(4 nan"));
+    // The uniform form too.
+    writeText(file, fieldText("ascii", "scalarField", "rho", "3{inf}"));
+    expectIOError([&] { sph::readFieldFile(file, set); }, file);
+}
+
+TEST_F(FieldIOTest, NonFiniteInBinaryListRaises)
+{
+    const fs::path file = dir_ / "rho";
+    sph::writeScalarField(file, {1.0, 2.0, std::numeric_limits<double>::quiet_NaN(), 4.0}, binaryOptions());
+    ParticleSet set;
+    IOError e = expectIOError([&] { sph::readFieldFile(file, set); }, file);
+    EXPECT_NE(e.message().find("element 2 of the binary list is nan"), std::string::npos) << e.what();
+
+    const fs::path u = dir_ / "U";
+    sph::writeVectorField(u, {sph::vector(1, 2, 3), sph::vector(4, -std::numeric_limits<double>::infinity(), 6)},
+                          binaryOptions());
+    e = expectIOError([&] { sph::readFieldFile(u, set); }, u);
+    EXPECT_NE(e.message().find("element 1 (component 1) of the binary list is -inf"), std::string::npos) << e.what();
+    EXPECT_FALSE(set.hasVector("U")) << "nothing of a refused file is kept";
+}
+
+// -- checkParticleSet: a set fit for a run, or an IOError naming where it came from
+
+namespace
+{
+
+// Three particles of a 1 x 1 2D tank, walls all round, every check passing.
+ParticleSet goodSet()
+{
+    ParticleSet s("fluid");
+    s.positions() = {sph::vector(0.25, 0.25, 0), sph::vector(0.75, 0.25, 0), sph::vector(0.5, 1.0, 0)};
+    s.vectorField("U").assign(3, sph::vector::Zero());
+    s.scalarField("rho").assign(3, 1000.0);
+    s.scalarField("p").assign(3, 0.0);
+    s.scalarField("m") = {1.0, 1.0, 0.5};
+    s.labelField("id") = {0, 1, 2};
+    return s;
+}
+
+sph::Tank wallTank()
+{
+    sph::Tank tank;
+    tank.dimension = 2;
+    tank.dx = 0.25;
+    tank.min = sph::vector(0, 0, 0);
+    tank.max = sph::vector(1, 1, 0);
+    tank.boundary.fill(sph::BoundaryType::wall);
+    return tank;
+}
+
+IOError checkError(const ParticleSet& s, const sph::Tank* tank)
+{
+    return expectIOError([&] { sph::checkParticleSet(s, "case/0/fluid", tank); }, "case/0/fluid");
+}
+
+bool says(const IOError& e, const std::string& what) { return e.message().find(what) != std::string::npos; }
+
+} // namespace
+
+TEST(CheckParticleSet, AcceptsAGoodSet)
+{
+    const sph::Tank tank = wallTank();
+    EXPECT_NO_THROW(sph::checkParticleSet(goodSet(), "case/0/fluid", &tank));  // a particle on the wall is inside
+    EXPECT_NO_THROW(sph::checkParticleSet(goodSet(), "case/0/fluid", nullptr));
+    EXPECT_NO_THROW(sph::checkParticleSet(ParticleSet("empty"), "nowhere", &tank));
+}
+
+TEST(CheckParticleSet, MismatchedLengths)
+{
+    ParticleSet s = goodSet();
+    s.scalarField("rho").pop_back();
+    const IOError e = checkError(s, nullptr);
+    EXPECT_EQ(e.keyword(), "rho");
+    EXPECT_TRUE(says(e, "field 'rho' has 2 values, expected 3")) << e.what();
+}
+
+TEST(CheckParticleSet, NonFiniteValues)
+{
+    ParticleSet s = goodSet();
+    s.scalarField("p")[1] = std::numeric_limits<double>::quiet_NaN();
+    IOError e = checkError(s, nullptr);
+    EXPECT_EQ(e.keyword(), "p");
+    EXPECT_TRUE(says(e, "of particle 1 is nan")) << e.what();
+
+    s = goodSet();
+    s.vectorField("U")[2][1] = std::numeric_limits<double>::infinity();
+    e = checkError(s, nullptr);
+    EXPECT_EQ(e.keyword(), "U");
+    EXPECT_TRUE(says(e, "particle 2 has component 1 = inf")) << e.what();
+}
+
+TEST(CheckParticleSet, NonPositiveMass)
+{
+    for (double m : {0.0, -1.0})
+    {
+        ParticleSet s = goodSet();
+        s.scalarField("m")[2] = m;
+        const IOError e = checkError(s, nullptr);
+        EXPECT_EQ(e.keyword(), "m");
+        EXPECT_TRUE(says(e, "the mass of particle 2")) << e.what();
+        EXPECT_TRUE(says(e, "expected a positive mass")) << e.what();
+    }
+}
+
+TEST(CheckParticleSet, DuplicateIdNamesBothParticles)
+{
+    ParticleSet s = goodSet();
+    s.labelField("id") = {7, 3, 7};
+    const IOError e = checkError(s, nullptr);
+    EXPECT_EQ(e.keyword(), "id");
+    EXPECT_TRUE(says(e, "particles 0 and 2 have the same id 7")) << e.what();
+}
+
+TEST(CheckParticleSet, OutsideTheTankWallsOnly)
+{
+    const sph::Tank walls = wallTank();
+    ParticleSet s = goodSet();
+    s.positions()[1] = sph::vector(1.01, 0.25, 0);
+    IOError e = checkError(s, &walls);
+    EXPECT_EQ(e.keyword(), "positions");
+    EXPECT_TRUE(says(e, "particle 1 lies outside the tank")) << e.what();
+    EXPECT_TRUE(says(e, "xMax")) << e.what();
+    EXPECT_NO_THROW(sph::checkParticleSet(s, "case/0/fluid", nullptr)) << "no tank, no box to check";
+
+    s.positions()[1] = sph::vector(0.25, -1e-3, 0);
+    e = checkError(s, &walls);
+    EXPECT_TRUE(says(e, "yMin")) << e.what();
+
+    // Periodic and open sides do not hold particles in.
+    sph::Tank periodicX = walls;
+    periodicX.boundary[static_cast<std::size_t>(sph::TankSide::xMin)] = sph::BoundaryType::periodic;
+    periodicX.boundary[static_cast<std::size_t>(sph::TankSide::xMax)] = sph::BoundaryType::periodic;
+    periodicX.boundary[static_cast<std::size_t>(sph::TankSide::yMax)] = sph::BoundaryType::open;
+    s = goodSet();
+    s.positions()[0] = sph::vector(-0.1, 1.5, 0);
+    EXPECT_NO_THROW(sph::checkParticleSet(s, "case/0/fluid", &periodicX));
+    s.positions()[0] = sph::vector(-0.1, -0.1, 0);  // yMin is still a wall
+    e = checkError(s, &periodicX);
+    EXPECT_TRUE(says(e, "yMin")) << e.what();
+
+    // Rounding of 1e-9 of the box is inside, and z does not count in 2D.
+    s = goodSet();
+    s.positions()[0] = sph::vector(1 + 0.5e-9, 0.5, 3.0);
+    EXPECT_NO_THROW(sph::checkParticleSet(s, "case/0/fluid", &walls));
+    s.positions()[0] = sph::vector(1 + 2e-9, 0.5, 0);
+    checkError(s, &walls);
 }
