@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 namespace sph
 {
@@ -10,6 +13,71 @@ namespace sph
 namespace
 {
 vector toVector(const std::array<double, 3>& a) { return vector(a[0], a[1], a[2]); }
+
+// The lattice's node count above which dx is refused: 1e10 nodes would take some terabytes (about
+// 600 bytes a particle) and the generator visits every node; beyond 2^63 a count does not even fit
+// the lattice's integer indices (a dx of 1e-308 overflowed them into "no lattice point").
+constexpr double maxLatticeNodes = 1e10;
+
+// A region may touch the tank's sides, give or take rounding; beyond that it would be clipped.
+constexpr double regionTolerance = 1e-9;
+
+std::string formatCount(double count)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", count);
+    return text;
+}
+
+// Empty when the tank's lattice is small enough, else what is wrong. The count is summed as logarithms,
+// so that even dx = 1e-308 gives a finite count to report.
+std::string tooManyLatticeNodes(const Tank& tank)
+{
+    double log10Nodes = 0;
+    for (int a = 0; a < tank.dimension; ++a)
+        log10Nodes += std::max(0.0, std::log10(tank.max[a] - tank.min[a]) - std::log10(tank.dx));
+    if (!(log10Nodes > std::log10(maxLatticeNodes))) return "";
+    long exponent = static_cast<long>(std::floor(log10Nodes));
+    std::string mantissa = formatCount(std::pow(10.0, log10Nodes - static_cast<double>(exponent)));
+    if (mantissa == "10")  // 9.9996 rounds up to the next decade
+    {
+        mantissa = "1";
+        ++exponent;
+    }
+    return "dx = " + formatCount(tank.dx) + " makes a lattice of " + mantissa + "e" + std::to_string(exponent) +
+           " nodes in the tank: too many particles, expected at most " + formatCount(maxLatticeNodes) +
+           " nodes (a larger dx)";
+}
+
+std::string axisName(int axis) { return std::string(1, "xyz"[axis]); }
+
+// A fluid region must lie in the tank: the lattice fills only the tank, so the part outside would be
+// dropped without a word.
+void checkRegionInTank(const Dictionary& r, const FluidRegion& region, const Tank& tank)
+{
+    for (int a = 0; a < tank.dimension; ++a)
+    {
+        const double tolerance = regionTolerance * (tank.max[a] - tank.min[a]);
+        const double low = region.shape == FluidRegion::Shape::box ? region.min[a] : region.centre[a] - region.radius;
+        const double high = region.shape == FluidRegion::Shape::box ? region.max[a] : region.centre[a] + region.radius;
+        const bool lowOutside = low < tank.min[a] - tolerance;
+        if (!lowOutside && !(high > tank.max[a] + tolerance)) continue;
+        const std::string side = lowOutside ? "below the tank's min " + axisName(a) + " = " + std::to_string(tank.min[a])
+                                            : "above the tank's max " + axisName(a) + " = " + std::to_string(tank.max[a]);
+        const std::string reach = "reaches " + axisName(a) + " = " + std::to_string(lowOutside ? low : high) + ", " + side;
+        if (region.shape == FluidRegion::Shape::box)
+        {
+            const std::string key = lowOutside ? "min" : "max";
+            throw IOError(r.file(), r.entry(key).line, r.name() + "/" + key,
+                          "the fluid region '" + region.name + "' " + reach +
+                              ": expected a box inside the tank (the part outside would be cut off)");
+        }
+        throw IOError(r.file(), r.entry("radius").line, r.name() + "/radius",
+                      "the fluid region '" + region.name + "' (centre and radius) " + reach +
+                          ": expected a " + (tank.dimension == 2 ? "circle" : "sphere") +
+                          " inside the tank (the part outside would be cut off)");
+    }
+}
 } // namespace
 
 double meniscusRise(double d, double height, double width)
@@ -27,6 +95,9 @@ BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
     spec.tank = readTankBox(dict.subDict("tank"), static_cast<int>(dim));
     spec.tank.dx = dict.getScalar("dx");
     if (!(spec.tank.dx > 0)) throw IOError(dict.file(), dict.entry("dx").line, "dx", "expected a positive particle spacing");
+    // The count first: a tiny dx makes per-axis counts that overflow the lattice's indices.
+    if (const std::string tooMany = tooManyLatticeNodes(spec.tank); !tooMany.empty())
+        throw IOError(dict.file(), dict.entry("dx").line, "dx", tooMany);
     for (int a = 0; a < dim; ++a)
     {
         const double cells = (spec.tank.max[a] - spec.tank.min[a]) / spec.tank.dx;
@@ -73,6 +144,7 @@ BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
             region.radius = r.getScalar("radius");
             if (!(region.radius > 0)) throw IOError(r.file(), r.entry("radius").line, "radius", "expected a positive radius");
         }
+        checkRegionInTank(r, region, spec.tank);
         spec.regions.push_back(region);
     }
     if (spec.regions.empty()) throw IOError(regions.file(), regions.line(), "regions", "expected at least one fluid region");
@@ -97,6 +169,7 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
             throw std::invalid_argument("hydrostatic initialisation needs gravity along one axis of the case");
         }
     }
+    if (const std::string tooMany = tooManyLatticeNodes(tank); !tooMany.empty()) throw std::invalid_argument(tooMany);
     std::array<long, 3> n{1, 1, 1};
     for (int a = 0; a < dim; ++a) n[static_cast<std::size_t>(a)] = std::lround((tank.max[a] - tank.min[a]) / dx);
 

@@ -177,3 +177,33 @@ TEST_F(BlockParticlesAppTest, HelpPrintsUsage)
     EXPECT_TRUE(printed("-dict")) << output_;
     EXPECT_FALSE(fs::exists(case_ / "0"));
 }
+
+// dx = 1e-308 overflowed the lattice's counts, and the run ended with "no lattice point".
+TEST_F(BlockParticlesAppTest, TinyDxFailsNamingDxAndTheCount)
+{
+    const std::string text = blockParticlesDict("", "1e-308");
+    write("system/blockParticlesDict", text);
+    EXPECT_NE(run(caseArg()), 0) << output_;
+    EXPECT_TRUE(printed("FATAL")) << output_;
+    EXPECT_TRUE(printed((case_ / "system" / "blockParticlesDict").string())) << output_;
+    EXPECT_TRUE(printed("keyword 'dx'")) << output_;
+    EXPECT_TRUE(printed("a lattice of 1e614 nodes")) << output_;
+    EXPECT_FALSE(printed("no lattice point")) << output_;
+    EXPECT_FALSE(fs::exists(case_ / "0"));
+}
+
+// A fluid box reaching above the tank was clipped to it without a word.
+TEST_F(BlockParticlesAppTest, RegionOutsideTheTankFailsNamingRegionAndKeyword)
+{
+    std::string text = blockParticlesDict();
+    text.replace(text.find("max (0.1 0.05 0)"), 16, "max (0.1 0.15 0)");
+    write("system/blockParticlesDict", text);
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("max (0.1 0.15 0)")), '\n');
+    EXPECT_NE(run(caseArg()), 0) << output_;
+    EXPECT_TRUE(printed("FATAL")) << output_;
+    EXPECT_TRUE(printed((case_ / "system" / "blockParticlesDict").string())) << output_;
+    EXPECT_TRUE(printed("line " + std::to_string(line))) << output_;
+    EXPECT_TRUE(printed("'water'")) << output_;
+    EXPECT_TRUE(printed("regions/water/max")) << output_;
+    EXPECT_FALSE(fs::exists(case_ / "0"));
+}

@@ -509,3 +509,60 @@ TEST(BlockParticlesErrors, BadTankAndRegions)
                  "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\n");
     });
 }
+
+// dx = 1e-308 overflowed the lattice's counts into "no lattice point": the count is reported instead.
+TEST(BlockParticlesErrors, TinyDxIsTooManyParticles)
+{
+    for (const char* dx : {"1e-308", "5e-07"})  // 1e614 and 4e10 nodes
+    {
+        const std::string text = dict2D(dx, "water { type box; min (0 0 0); max (0.1 0.05 0); }");
+        const IOError e = expectIOError([&] { readSpec(text); });
+        EXPECT_EQ(e.keyword(), "dx");
+        EXPECT_EQ(e.file(), "blockParticlesDict");
+        EXPECT_EQ(e.line(), lineOf(text, "dx "));
+        EXPECT_TRUE(contains(e.message(), "dx = " + std::string(dx))) << e.what();
+        EXPECT_TRUE(contains(e.message(), "too many particles")) << e.what();
+    }
+    // 0.1 / 1e-308 per axis: 1e307 squared.
+    const IOError e = expectIOError([&] { readSpec(dict2D("1e-308", "water { type box; min (0 0 0); max (0.1 0.05 0); }")); });
+    EXPECT_TRUE(contains(e.message(), "a lattice of 1e614 nodes")) << e.what();
+    // A large lattice below the limit still reads (2.5e9 nodes).
+    EXPECT_NO_THROW(readSpec(dict2D("2e-6", "water { type box; min (0 0 0); max (0.1 0.05 0); }")));
+}
+
+// A region reaching outside the tank was clipped without a word.
+TEST(BlockParticlesErrors, RegionOutsideTheTank)
+{
+    struct Case
+    {
+        std::string region, keyword, marker;
+    };
+    const Case cases[] = {
+        {"water { type box;\nmin (0 -0.01 0);\nmax (0.1 0.05 0); }", "regions/water/min", "min (0 -0.01"},
+        {"water { type box;\nmin (0 0 0);\nmax (0.1 0.05 0); }\nspill { type box;\nmin (0 0 0);\nmax (0.12 0.05 0); }",
+         "regions/spill/max", "max (0.12"},
+        {"drop { type circle; centre (0.05 0.095 0);\nradius 0.01; }", "regions/drop/radius", "radius 0.01"},
+    };
+    for (const Case& c : cases)
+    {
+        const std::string text = dict2D("0.005", c.region);
+        const IOError e = expectIOError([&] { readSpec(text); });
+        EXPECT_EQ(e.file(), "blockParticlesDict");
+        EXPECT_EQ(e.keyword(), c.keyword) << e.what();
+        EXPECT_EQ(e.line(), lineOf(text, c.marker)) << e.what();
+        EXPECT_TRUE(contains(e.message(), "inside the tank")) << e.what();
+        EXPECT_TRUE(contains(e.message(), "'" + c.keyword.substr(8, c.keyword.rfind('/') - 8) + "'")) << e.what();
+    }
+    // Touching the sides is inside, with rounding allowed; z is not a direction of a 2D case.
+    EXPECT_NO_THROW(readSpec(dict2D("0.005", "water { type box; min (0 0 -1); max (0.1 0.1 1); }")));
+    EXPECT_NO_THROW(readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.10000000000001 0.05 0); }")));
+    EXPECT_NO_THROW(readSpec(dict2D("0.005", "drop { type circle; centre (0.05 0.05 0); radius 0.05; }")));
+    // In 3D a sphere through the top of the tank.
+    const std::string text3 =
+        "dimension 3;\ndx 0.01;\n"
+        "tank { min (0 0 0); max (0.1 0.1 0.1); boundary { xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall; } }\n"
+        "regions { drop { type sphere; centre (0.05 0.05 0.095); radius 0.01; } }\n";
+    const IOError e3 = expectIOError([&] { readSpec(text3); });
+    EXPECT_EQ(e3.keyword(), "regions/drop/radius");
+    EXPECT_TRUE(contains(e3.message(), "z = ")) << e3.what();
+}
