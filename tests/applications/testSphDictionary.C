@@ -234,3 +234,37 @@ TEST_F(SphDictionary, BadFileIsAFatalErrorNamingTheFile)
     r = run(file.string() + " -nonsense");
     EXPECT_NE(r.status, 0);
 }
+
+// "-set '1; stopAt nextWrite'" exited 0 and wrote a second stopAt entry into the file.
+TEST_F(SphDictionary, SetRefusesAValueThatIsNotOneEntryValue)
+{
+    const std::string text = "endTime 1;\nstopAt endTime;\nlabel \"x\";\nsub { a 1; }\n";
+    const fs::path file = write("controlDict", text);
+    const char* bad[] = {"'1; stopAt nextWrite'", "'1;'", "'(1 2'", "'(1 2))'", "'(1 2]'", "'1 2)'", "'\"open'",
+                         "'1 // comment'", "'{ a 1; '"};
+    for (const char* value : bad)
+    {
+        const Result r = run(file.string() + " -entry endTime -set " + value);
+        EXPECT_NE(r.status, 0) << value;
+        EXPECT_NE(r.err.find("FATAL IO ERROR"), std::string::npos) << value << ": " << r.err;
+        EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("keyword 'endTime'"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("expected one entry value"), std::string::npos) << r.err;
+        EXPECT_EQ(read(file), text) << value;
+    }
+    Result r = run(file.string() + " -set 'endTime=2; stopAt nextWrite'");  // the one-argument form too
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find("holds a ';' outside a quoted string"), std::string::npos) << r.err;
+    r = run(file.string() + " -entry writeInterval -set '5; stopAt nextWrite'");  // an entry not yet there
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(read(file), text);
+
+    // A ';' in a quoted string or ending an entry of a sub-dictionary value is part of one value.
+    r = run(file.string() + " -entry label -set '\"a; b\"'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(run(file.string() + " -entry label -value").out, "\"a; b\"\n");
+    r = run(file.string() + " -entry sub -set '{ a 2; b (1 2); }'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(run(file.string() + " -entry sub/b -value").out, "(1 2)\n");
+}

@@ -26,6 +26,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -145,10 +146,59 @@ std::size_t topLevelInsertionPoint(const std::string& text)
     return footer;
 }
 
+// The value of -set goes between the keyword and its ';'. A ';' of its own would end the entry early
+// and make the rest further entries ("-set '1; stopAt nextWrite'" wrote a second stopAt), an unbalanced
+// bracket or a comment would swallow what follows. A ';' inside '{ }' ends an entry of a sub-dictionary
+// value ("{ a 1; }"), which is one value.
+void requireOneValue(const std::string& value, const Dictionary& dict, const fs::path& file, const std::string& path)
+{
+    const Entry* existing = dict.lookupScoped(path);
+    const int line = existing ? existing->line : 0;
+    auto fail = [&](const std::string& what) {
+        throw IOError(file.string(), line, path,
+                      "-set: the value '" + value + "' " + what +
+                          ": expected one entry value, without its ';' (set each entry with its own -set); the file was "
+                          "not changed");
+    };
+    std::vector<char> open;  // brackets not yet closed
+    bool inString = false;
+    for (std::size_t i = 0; i < value.size(); ++i)
+    {
+        const char c = value[i];
+        const char next = i + 1 < value.size() ? value[i + 1] : '\0';
+        if (inString)
+        {
+            if (c == '\\' && (next == '"' || next == '\\'))
+                ++i;  // the parser's only escapes
+            else if (c == '"')
+                inString = false;
+            continue;
+        }
+        if (c == '"')
+            inString = true;
+        else if (c == ';' && (open.empty() || open.back() != '{'))
+            fail("holds a ';' outside a quoted string");
+        else if (c == '/' && (next == '/' || next == '*'))
+            fail("holds a comment, which would hide the entry's ';'");
+        else if (c == '(' || c == '[' || c == '{')
+            open.push_back(c);
+        else if (c == ')' || c == ']' || c == '}')
+        {
+            const char opener = c == ')' ? '(' : c == ']' ? '[' : '{';
+            if (open.empty() || open.back() != opener)
+                fail(std::string("has unbalanced brackets: a '") + c + "' that closes no '" + opener + "'");
+            open.pop_back();
+        }
+    }
+    if (inString) fail("has a string without its closing '\"'");
+    if (!open.empty()) fail(std::string("has unbalanced brackets: a '") + open.back() + "' that is not closed");
+}
+
 std::string setInPlace(std::string text, const Dictionary& dict, const fs::path& file, const std::string& path,
                        const std::string& value)
 {
     if (lastComponentOf(path).empty()) throw IOError(file.string(), 0, path, "-set needs an entry name");
+    requireOneValue(value, dict, file, path);
     // The value read on its own: it must be one well-formed value. A $macro that only the file can
     // resolve fails here, so then the file read back after the edit decides.
     std::optional<Entry> expected;
