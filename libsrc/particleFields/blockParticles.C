@@ -49,6 +49,13 @@ std::string tooManyLatticeNodes(const Tank& tank)
            " nodes (a larger dx)";
 }
 
+std::string formatCoordinate(double x)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", x);
+    return text;
+}
+
 std::string axisName(int axis) { return std::string(1, "xyz"[axis]); }
 
 // A fluid region must lie in the tank: the lattice fills only the tank, so the part outside would be
@@ -62,17 +69,17 @@ void checkRegionInTank(const Dictionary& r, const FluidRegion& region, const Tan
         const double high = region.shape == FluidRegion::Shape::box ? region.max[a] : region.centre[a] + region.radius;
         const bool lowOutside = low < tank.min[a] - tolerance;
         if (!lowOutside && !(high > tank.max[a] + tolerance)) continue;
-        const std::string side = lowOutside ? "below the tank's min " + axisName(a) + " = " + std::to_string(tank.min[a])
-                                            : "above the tank's max " + axisName(a) + " = " + std::to_string(tank.max[a]);
-        const std::string reach = "reaches " + axisName(a) + " = " + std::to_string(lowOutside ? low : high) + ", " + side;
+        const std::string side = lowOutside ? "below the tank's min " + axisName(a) + " = " + formatCoordinate(tank.min[a])
+                                            : "above the tank's max " + axisName(a) + " = " + formatCoordinate(tank.max[a]);
+        const std::string reach = "reaches " + axisName(a) + " = " + formatCoordinate(lowOutside ? low : high) + ", " + side;
         if (region.shape == FluidRegion::Shape::box)
         {
             const std::string key = lowOutside ? "min" : "max";
-            throw IOError(r.file(), r.entry(key).line, r.name() + "/" + key,
+            throw IOError(r.entry(key).file, r.entry(key).line, r.name() + "/" + key,
                           "the fluid region '" + region.name + "' " + reach +
                               ": expected a box inside the tank (the part outside would be cut off)");
         }
-        throw IOError(r.file(), r.entry("radius").line, r.name() + "/radius",
+        throw IOError(r.entry("radius").file, r.entry("radius").line, r.name() + "/radius",
                       "the fluid region '" + region.name + "' (centre and radius) " + reach +
                           ": expected a " + (tank.dimension == 2 ? "circle" : "sphere") +
                           " inside the tank (the part outside would be cut off)");
@@ -97,7 +104,7 @@ BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
     if (!(spec.tank.dx > 0)) throw IOError(dict.file(), dict.entry("dx").line, "dx", "expected a positive particle spacing");
     // The count first: a tiny dx makes per-axis counts that overflow the lattice's indices.
     if (const std::string tooMany = tooManyLatticeNodes(spec.tank); !tooMany.empty())
-        throw IOError(dict.file(), dict.entry("dx").line, "dx", tooMany);
+        throw IOError(dict.entry("dx").file, dict.entry("dx").line, "dx", tooMany);
     for (int a = 0; a < dim; ++a)
     {
         const double cells = (spec.tank.max[a] - spec.tank.min[a]) / spec.tank.dx;

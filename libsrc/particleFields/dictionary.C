@@ -333,9 +333,12 @@ std::string readFileText(const fs::path& file, const std::string& fromFile, int 
     return text.str();
 }
 
-// std::regex matches by recursion, about one level per character of the keyword, so a keyword of
-// some 20000 characters overflows the stack. Keywords are names: this is far beyond any real one.
-constexpr std::size_t maxRegexMatchLength = 1024;
+// std::regex matches by recursion: about one level per character of the keyword, times more for each
+// group and alternative of the pattern (measured with an 8 MB stack: "(a|b)*" overflows near 12000
+// characters, a pattern of 126 nested groups near 256). A match is tried only while the keyword's
+// length times (1 + the pattern's groups and alternatives) is within this budget, a few times below
+// those overflows; real keywords and patterns use a small part of it.
+constexpr std::size_t regexMatchBudget = 8192;
 
 // A keyword or pattern cut for a message: a 20000-character keyword would bury the message.
 std::string shortened(const std::string& text)
@@ -344,18 +347,18 @@ std::string shortened(const std::string& text)
     return text.size() <= shown ? text : text.substr(0, shown) + "... (" + std::to_string(text.size()) + " characters)";
 }
 
-// file and line: where the error is reported (the pattern, or the #remove that uses it).
+// file and line: where an error is reported (the pattern, or the #remove that uses it).
 bool matchesPattern(const std::string& patternKeyword, const std::string& key, const std::string& file, int line)
 {
-    if (key.size() > maxRegexMatchLength || patternKeyword.size() > maxRegexMatchLength)
+    const std::size_t branches = 1 + static_cast<std::size_t>(std::count(patternKeyword.begin(), patternKeyword.end(), '(') +
+                                                              std::count(patternKeyword.begin(), patternKeyword.end(), '|'));
+    if (key.size() > regexMatchBudget / branches)
     {
-        const bool keyTooLong = key.size() > maxRegexMatchLength;
-        throw IOError(file, line, shortened(keyTooLong ? key : patternKeyword),
-                      std::string(keyTooLong ? "the keyword '" + shortened(key) + "' is too long to match against"
-                                             : "the keyword '" + shortened(key) + "' cannot be matched against") +
-                          " the regular expression " + shortened(patternKeyword) +
-                          ": regular expressions and the keywords they match must have at most " +
-                          std::to_string(maxRegexMatchLength) + " characters");
+        throw IOError(file, line, shortened(key),
+                      "the keyword '" + shortened(key) + "' is too long to match against the regular expression " +
+                          shortened(patternKeyword) + " (std::regex recurses per character): expected the keyword's length (" +
+                          std::to_string(key.size()) + ") times 1 + the pattern's groups and alternatives (" +
+                          std::to_string(branches) + ") to be at most " + std::to_string(regexMatchBudget));
     }
     try
     {
@@ -533,6 +536,25 @@ private:
         int& depth_;
     };
 
+    // The levels of sub-dictionaries inside `dict` (0 when it has none).
+    static int depthOf(const Dictionary& dict)
+    {
+        int depth = 0;
+        for (const Entry& e : dict.entries_)
+            if (e.isDict()) depth = std::max(depth, 1 + depthOf(*e.dict));
+        return depth;
+    }
+
+    // A $macro copy of a dictionary nests it again: without this check, copies of copies would build
+    // the deep nesting the limit forbids. `levels`: how deep the copy's contents would sit.
+    static void checkCopiedDepth(int levels, const Source& src, const Token& t, const std::string& keyword)
+    {
+        if (levels > maxNestingDepth)
+            throw IOError(src.file, t.line, keyword,
+                          "the copy of '" + t.text + "' would nest sub-dictionaries " + std::to_string(levels) +
+                              " levels deep: expected at most " + std::to_string(maxNestingDepth) + " levels of nesting");
+    }
+
     static std::string macroPath(const std::string& word)
     {
         if (word.compare(0, 2, "${") == 0) return word.substr(2, word.size() - 3);
@@ -708,6 +730,7 @@ private:
                 throw IOError(src.file, t.line, keyword,
                               "macro '" + t.text + "' names a sub-dictionary: it can only be a whole value, as in '" +
                                   entry.keyword + " " + t.text + ";'");
+            checkCopiedDepth(depth_ + 1 + depthOf(*source->dict), src, t, keyword);
             entry.dict = std::make_unique<Dictionary>(*source->dict);
             setNames(*entry.dict, keyword);
             stripSpans(*entry.dict);
@@ -733,6 +756,7 @@ private:
             throw IOError(src.file, t.line, t.text,
                           "macro '" + t.text + "' in place of a keyword must name a sub-dictionary, but '" +
                               macroPath(t.text) + "' is a value; write 'keyword " + t.text + ";' to copy a value");
+        checkCopiedDepth(depth_ + depthOf(*source->dict), src, t, t.text);
         Dictionary copy(*source->dict);  // a copy first: the source may be an entry of `dict` itself
         for (Entry& e : copy.entries_)
         {

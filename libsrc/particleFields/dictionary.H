@@ -4,6 +4,10 @@
 // vectors, $macro substitution (scope separator '/', as OpenFOAM-dev: $a/b, $../x, $/top),
 // #include "file" (relative to the including file), #includeEtc "caseDicts/..." (from etc/),
 // #remove keyword / #remove (k1 k2), and values carrying a unit in brackets (0.1 [mm]).
+// Limits, each an IOError naming file and line: sub-dictionaries, brackets and #include files nest at
+// most 256 levels; a quoted (regular expression) keyword is matched only against keywords whose
+// length times (1 + the pattern's groups and alternatives) is at most 8192 (std::regex recurses per
+// character).
 //
 // Every lookup records the keyword as "known" to this dictionary, whether it was present or not.
 // checkUnknownKeywords() then reports any keyword present in the file that no reader asked for, with

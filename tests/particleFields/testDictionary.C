@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -829,6 +830,24 @@ TEST(Dictionary, DeepNestingIsAnErrorNotACrash)
         EXPECT_EQ(e.keyword().substr(0, 4), "a/a/");
     }
 
+    // A $macro copy nests a dictionary again: copies must not build what the file could not write.
+    auto wrap = [](int depth, const std::string& inner) {
+        std::string text;
+        for (int i = 0; i < depth; ++i) text += "x\n{\n";
+        text += inner;
+        for (int i = 0; i < depth; ++i) text += "}\n";
+        return text;
+    };
+    const std::string deepA = "a\n{\n" + wrap(199, "y 1;\n") + "}\n";  // 200 levels
+    EXPECT_NO_THROW(Dictionary::parse(deepA + "c $a;\n", "test.dict"));
+    for (const char* use : {"k $/a;\n", "$/a;\n"})
+    {
+        const std::string text = deepA + "b\n{\n" + wrap(199, use) + "}\n";
+        const IOError copy = parseError(text);
+        EXPECT_EQ(copy.line(), static_cast<int>(1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("$/a")), '\n')));
+        EXPECT_TRUE(contains(copy.message(), "expected at most 256 levels")) << copy.what();
+    }
+
     auto nestedList = [](int depth) { return "v\n" + std::string(depth, '(') + "1" + std::string(depth, ')') + ";\n"; };
     EXPECT_NO_THROW(Dictionary::parse(nestedList(256), "test.dict"));
     const IOError e = parseError(nestedList(7000));
@@ -849,8 +868,8 @@ TEST_F(DictionaryFiles, DeepIncludeChainIsAnError)
     EXPECT_EQ(e.keyword(), "#include");
 }
 
-// std::regex recurses once per character: a 20000-character keyword matched by a #remove pattern
-// overflowed the stack.
+// std::regex recurses once per character (more with groups): a 20000-character keyword matched by a
+// #remove pattern overflowed the stack.
 TEST(Dictionary, RegexAgainstAHugeKeywordIsAnErrorNotACrash)
 {
     const std::string huge(20000, 'a');
@@ -858,7 +877,8 @@ TEST(Dictionary, RegexAgainstAHugeKeywordIsAnErrorNotACrash)
     EXPECT_EQ(e.file(), "test.dict");
     EXPECT_EQ(e.line(), 3);  // the #remove
     EXPECT_TRUE(contains(e.message(), "too long to match against the regular expression")) << e.what();
-    EXPECT_TRUE(contains(e.message(), "at most 1024 characters")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "(20000) times 1 + the pattern's groups and alternatives (1) to be at most 8192"))
+        << e.what();
     EXPECT_TRUE(contains(e.message(), "20000 characters")) << e.what();
     EXPECT_LT(e.message().size(), 400u) << "the keyword is shortened in the message";
 
@@ -867,8 +887,14 @@ TEST(Dictionary, RegexAgainstAHugeKeywordIsAnErrorNotACrash)
     EXPECT_EQ(lookup.line(), 1);
     EXPECT_TRUE(contains(lookup.message(), "too long to match")) << lookup.what();
 
-    // Keywords up to the limit still match.
-    const Dictionary d = Dictionary::parse(std::string(1024, 'a') + " 1;\nb 2;\n#remove \"a.*\"\n");
+    // Nested groups cost more per character: 126 of them overflowed the stack on a 256-character keyword.
+    const std::string nested = std::string(126, '(') + "a|b" + std::string(126, ')') + "*";
+    const IOError deep = parseError(std::string(256, 'a') + " 1;\n#remove \"" + nested + "\"\n");
+    EXPECT_EQ(deep.line(), 2);
+    EXPECT_TRUE(contains(deep.message(), "(128) to be at most 8192")) << deep.what();
+
+    // Keywords within the budget still match.
+    const Dictionary d = Dictionary::parse(std::string(8192, 'a') + " 1;\ncb 2;\nb 3;\n#remove \"a.*\"\n#remove \"(a|c)b\"\n");
     EXPECT_EQ(d.keys(), (std::vector<std::string>{"b"}));
 }
 

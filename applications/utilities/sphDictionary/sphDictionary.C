@@ -153,7 +153,7 @@ std::size_t topLevelInsertionPoint(const std::string& text)
 void requireOneValue(const std::string& value, const Dictionary& dict, const fs::path& file, const std::string& path)
 {
     const Entry* existing = dict.lookupScoped(path);
-    const int line = existing ? existing->line : 0;
+    const int line = existing && existing->file == file.string() ? existing->line : 0;  // 0: not written here
     auto fail = [&](const std::string& what) {
         throw IOError(file.string(), line, path,
                       "-set: the value '" + value + "' " + what +
