@@ -333,8 +333,33 @@ std::string readFileText(const fs::path& file, const std::string& fromFile, int 
     return text.str();
 }
 
-bool matchesPattern(const std::string& patternKeyword, const std::string& key)
+// std::regex matches by recursion: about one level per character of the keyword, times more for each
+// group and alternative of the pattern (measured with an 8 MB stack: "(a|b)*" overflows near 12000
+// characters, a pattern of 126 nested groups near 256). A match is tried only while the keyword's
+// length times (1 + the pattern's groups and alternatives) is within this budget, a few times below
+// those overflows; real keywords and patterns use a small part of it.
+constexpr std::size_t regexMatchBudget = 8192;
+
+// A keyword or pattern cut for a message: a 20000-character keyword would bury the message.
+std::string shortened(const std::string& text)
 {
+    constexpr std::size_t shown = 40;
+    return text.size() <= shown ? text : text.substr(0, shown) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+// file and line: where an error is reported (the pattern, or the #remove that uses it).
+bool matchesPattern(const std::string& patternKeyword, const std::string& key, const std::string& file, int line)
+{
+    const std::size_t branches = 1 + static_cast<std::size_t>(std::count(patternKeyword.begin(), patternKeyword.end(), '(') +
+                                                              std::count(patternKeyword.begin(), patternKeyword.end(), '|'));
+    if (key.size() > regexMatchBudget / branches)
+    {
+        throw IOError(file, line, shortened(key),
+                      "the keyword '" + shortened(key) + "' is too long to match against the regular expression " +
+                          shortened(patternKeyword) + " (std::regex recurses per character): expected the keyword's length (" +
+                          std::to_string(key.size()) + ") times 1 + the pattern's groups and alternatives (" +
+                          std::to_string(branches) + ") to be at most " + std::to_string(regexMatchBudget));
+    }
     try
     {
         return std::regex_match(key, std::regex(patternKeyword.substr(1, patternKeyword.size() - 2)));
@@ -348,6 +373,11 @@ bool matchesPattern(const std::string& patternKeyword, const std::string& key)
 } // namespace
 
 // ------------------------------------------------------------------------------------- parser
+
+// Sub-dictionaries, lists and #include files nested deeper than this are an error. The parser (and
+// copying, writing, destroying a dictionary) recurses once per level, so a file nested some 7000 deep
+// would overflow the stack; real cases nest a few levels.
+constexpr int maxNestingDepth = 256;
 
 class DictionaryParser
 {
@@ -483,6 +513,47 @@ private:
     };
 
     std::vector<std::string> includeChain_;  // canonical paths of the files being read, outermost first
+    int depth_ = 0;  // sub-dictionaries and #include files open now, across included files
+
+    // Counts a nesting level for the lifetime of a scope.
+    class NestingLevel
+    {
+    public:
+        NestingLevel(int& depth, const std::string& file, int line, const std::string& keyword, const std::string& what)
+            : depth_(depth)
+        {
+            if (depth_ >= maxNestingDepth)
+                throw IOError(file, line, keyword,
+                              what + " nested deeper than " + std::to_string(maxNestingDepth) +
+                                  " levels: expected at most " + std::to_string(maxNestingDepth) + " levels of nesting");
+            ++depth_;
+        }
+        ~NestingLevel() { --depth_; }
+        NestingLevel(const NestingLevel&) = delete;
+        NestingLevel& operator=(const NestingLevel&) = delete;
+
+    private:
+        int& depth_;
+    };
+
+    // The levels of sub-dictionaries inside `dict` (0 when it has none).
+    static int depthOf(const Dictionary& dict)
+    {
+        int depth = 0;
+        for (const Entry& e : dict.entries_)
+            if (e.isDict()) depth = std::max(depth, 1 + depthOf(*e.dict));
+        return depth;
+    }
+
+    // A $macro copy of a dictionary nests it again: without this check, copies of copies would build
+    // the deep nesting the limit forbids. `levels`: how deep the copy's contents would sit.
+    static void checkCopiedDepth(int levels, const Source& src, const Token& t, const std::string& keyword)
+    {
+        if (levels > maxNestingDepth)
+            throw IOError(src.file, t.line, keyword,
+                          "the copy of '" + t.text + "' would nest sub-dictionaries " + std::to_string(levels) +
+                              " levels deep: expected at most " + std::to_string(maxNestingDepth) + " levels of nesting");
+    }
 
     static std::string macroPath(const std::string& word)
     {
@@ -538,6 +609,9 @@ private:
         if (isPunct(src.peek(), '{'))
         {
             const Token& open = src.take();
+            const NestingLevel level(depth_, src.file, open.line, childName(dict.name_, entry.keyword),
+                                     "sub-dictionary '" + entry.keyword + "' opened at line " + std::to_string(open.line) +
+                                         " is");
             auto sub = std::make_unique<Dictionary>(childName(dict.name_, entry.keyword), src.file, key.line);
             sub->parent_ = &dict;
             const long closeEnd = parseBody(src, *sub, &open);
@@ -601,6 +675,14 @@ private:
                                   "missing ';' after the value of keyword '" + entry.keyword + "' (found '{')");
                 if (c == '(' || c == '[' || c == '{')
                 {
+                    // Values are read without recursion here; the same limit spares any reader that walks
+                    // a list level by level.
+                    if (open.size() >= static_cast<std::size_t>(maxNestingDepth))
+                        throw IOError(src.file, t.line, keyword,
+                                      "the '" + t.text + "' of line " + std::to_string(t.line) + " in the value of keyword '" +
+                                          entry.keyword + "' is nested deeper than " + std::to_string(maxNestingDepth) +
+                                          " levels: expected at most " + std::to_string(maxNestingDepth) +
+                                          " levels of brackets");
                     open.push_back(&t);
                 }
                 else if (c == ')' || c == ']' || c == '}')
@@ -648,6 +730,7 @@ private:
                 throw IOError(src.file, t.line, keyword,
                               "macro '" + t.text + "' names a sub-dictionary: it can only be a whole value, as in '" +
                                   entry.keyword + " " + t.text + ";'");
+            checkCopiedDepth(depth_ + 1 + depthOf(*source->dict), src, t, keyword);
             entry.dict = std::make_unique<Dictionary>(*source->dict);
             setNames(*entry.dict, keyword);
             stripSpans(*entry.dict);
@@ -673,6 +756,7 @@ private:
             throw IOError(src.file, t.line, t.text,
                           "macro '" + t.text + "' in place of a keyword must name a sub-dictionary, but '" +
                               macroPath(t.text) + "' is a value; write 'keyword " + t.text + ";' to copy a value");
+        checkCopiedDepth(depth_ + depthOf(*source->dict), src, t, t.text);
         Dictionary copy(*source->dict);  // a copy first: the source may be an entry of `dict` itself
         for (Entry& e : copy.entries_)
         {
@@ -712,7 +796,7 @@ private:
             const Token& what = src.take();
             if (isWordOrString(what))
             {
-                removeKeyword(dict, what);
+                removeKeyword(dict, what, src.file);
                 return;
             }
             if (!isPunct(what, '('))
@@ -726,7 +810,7 @@ private:
                 if (isPunct(k, ')')) return;
                 if (!isWordOrString(k))
                     throw IOError(src.file, k.line, t.text, "expected a keyword in the #remove list, found '" + k.text + "'");
-                removeKeyword(dict, k);
+                removeKeyword(dict, k, src.file);
             }
         }
         throw IOError(src.file, t.line, t.text,
@@ -734,7 +818,7 @@ private:
     }
 
     // A word removes that keyword; a quoted string is a regular expression over the keywords.
-    static void removeKeyword(Dictionary& dict, const Token& k)
+    static void removeKeyword(Dictionary& dict, const Token& k, const std::string& file)
     {
         auto& entries = dict.entries_;
         if (k.kind == Token::Kind::word)
@@ -746,7 +830,7 @@ private:
         const std::string pattern = quoted(k.text);
         entries.erase(std::remove_if(entries.begin(), entries.end(),
                                      [&](const Entry& e) {
-                                         return e.keyword == pattern || matchesPattern(pattern, e.keyword);
+                                         return e.keyword == pattern || matchesPattern(pattern, e.keyword, file, k.line);
                                      }),
                       entries.end());
     }
@@ -762,6 +846,7 @@ private:
             throw IOError(src.file, t.line, t.text, "#include loop: " + chain + id);
         }
         const std::string text = readFileText(path, src.file, t.line);
+        const NestingLevel level(depth_, src.file, t.line, t.text, "#include of '" + path.string() + "' is");
         includeChain_.push_back(id);
         parseText(text, path.string(), dict, false, true);
         includeChain_.pop_back();
@@ -850,7 +935,7 @@ const Entry* Dictionary::findEntry(const std::string& key) const
         if (e.keyword == key) return &e;
     // Quoted keywords are regular expressions (OpenFOAM's ".*" in boundaryField); the last one wins.
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
-        if (isPattern(it->keyword) && matchesPattern(it->keyword, key)) return &*it;
+        if (isPattern(it->keyword) && matchesPattern(it->keyword, key, it->file, it->line)) return &*it;
     return nullptr;
 }
 
@@ -878,8 +963,11 @@ const Entry& Dictionary::entry(const std::string& key) const
     std::string message = "keyword '" + key + "' is undefined in " +
                           (name_.empty() ? "the top level of " + file_ : "dictionary '" + name_ + "'");
     const std::string near = nearestWord(key, keys());
-    if (!near.empty()) message += "; did you mean '" + near + "'?";
-    throw IOError(file_, line_, childName(name_, key), message);
+    if (near.empty()) throw IOError(file_, line_, childName(name_, key), message);
+    // The misspelled entry is where the user has to look, not the dictionary's first line.
+    const Entry* misspelled = findEntry(near);
+    message += "; did you mean '" + near + "'?";
+    throw IOError(misspelled->file, misspelled->line, childName(name_, key), message);
 }
 
 const Dictionary& Dictionary::subDict(const std::string& key) const
