@@ -1,6 +1,12 @@
-# Models: kernels and the SPH terms, each term a small class with its own file and energy channel.
-file(GLOB sphModels_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+# Models: kernels/, the SPH terms (terms/: each term's dictionary reader and its pair contributions),
+# the solver (solver/: the pair loop, RK4, sphSchemes, the view function objects see), and the energy
+# channels (energy/).
+file(GLOB_RECURSE sphModels_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sphModels STATIC ${sphModels_SOURCES})
-target_include_directories(sphModels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sphModels PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels
+  ${CMAKE_CURRENT_SOURCE_DIR}/terms
+  ${CMAKE_CURRENT_SOURCE_DIR}/solver
+  ${CMAKE_CURRENT_SOURCE_DIR}/energy)
 target_link_libraries(sphModels PUBLIC particleFields OpenMP::OpenMP_CXX)
 target_compile_options(sphModels PUBLIC $<$<CONFIG:Release>:-march=x86-64-v2>)

@@ -98,12 +98,7 @@ public:
     Run(const fs::path& caseDir, const Tank& tank) : caseDir_(caseDir)
     {
         control_ = ControlDict::read(caseDir);
-        FlowSettings settings;
-        settings.tank = tank;
-        settings.transport = readTransportProperties(caseDir);
-        settings.gravity = readGravity(caseDir);
-        settings.motion = readMotionProperties(caseDir, settings.gravity);
-        settings.schemes = SphSchemes::read(caseDir, tank.dx, D, settings.transport.nu, settings.transport.c0);
+        FlowSettings settings = readFlowSettings(caseDir, tank);
         settings.timeStep = timeStepControls();
         start_ = readStart(caseDir, control_);
         solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);

@@ -12,6 +12,11 @@
 #pragma once
 
 #include "dictionary.H"
+#include "energyChannels.H"
+#include "pairTerm.H"
+#include "turbulenceTerm.H"
+
+#include <algorithm>
 
 namespace sph
 {
@@ -60,6 +65,26 @@ struct DensityDiffusionTerm
         if (type != Type::molteniColagrossi) jump += 0.5 * (gradRhoi + gradRhoj).dot(xij);
         return -2 * jump * xij.dot(gradW) / r2;
     }
+
+    // -- as a pair term (pairTerm.H). deltaLES: D_ij the harmonic mean of nu^d, whose largest value
+    // bounds the time step. The ghost pairs' power is the wall's (as the continuity divergence's).
+    bool active() const { return enabled(); }
+    template<int D>
+    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
+    {
+        double coeff = coefficient;
+        if (type == Type::deltaLES)
+        {
+            coeff = TurbulenceTerm::harmonicMean(t.nuDelta, s.nuDelta[g.j]);
+            sum.pairMax = std::max(sum.pairMax, coeff);
+        }
+        sum.add(g.ghost, coeff * psiDotGradW(t.rho, s.rho[g.j], t.gradRho, s.gradRho[g.j], g.xij, g.r2, g.gradW) * g.Vj);
+    }
+    template<int D>
+    double scale(const PairTarget<D>&) const { return 1; }
+    int channel() const { return int(Channel::densityDiffusion); }
+    int ghostChannel() const { return int(Channel::wall); }
+    WallForcePart wallForcePart() const { return WallForcePart::none; }
 };
 
 } // namespace sph

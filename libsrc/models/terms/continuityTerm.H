@@ -11,6 +11,8 @@
 #pragma once
 
 #include "dictionary.H"
+#include "energyChannels.H"
+#include "pairTerm.H"
 
 namespace sph
 {
@@ -50,6 +52,44 @@ struct ContinuityTerm
     {
         return (uj * duj.dot(gradW) + ui * dui.dot(gradW)) * Vj;
     }
+};
+
+// The continuity divergence -rho_i sum_j (u_j - u_i) . gradW_ij V_j (pairTerm.H's concept). Its ghost
+// pairs' power is the wall's: the ghosts' density carries the hydrostatic correction for the walls'
+// acceleration, which the fluid need not be in.
+struct ContinuityDivergence
+{
+    bool active() const { return true; }
+    template<int D>
+    void pair(const PairSources<D>&, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
+    {
+        sum.add(g.ghost, ContinuityTerm::divergence(t.rho, g.uji, g.gradW, g.Vj));
+    }
+    template<int D>
+    double scale(const PairTarget<D>&) const { return 1; }
+    int channel() const { return conservative; }
+    int ghostChannel() const { return int(Channel::wall); }
+    WallForcePart wallForcePart() const { return WallForcePart::none; }
+};
+
+// The quasi-Lagrangian form's ALE terms: the flux in continuity and (rho0/rho_i) times the momentum term,
+// over every pair, ghosts included: all in the shifting channel (they are the shifting's corrections).
+struct AleTerms
+{
+    bool on = false;
+    double rho0 = 0;
+    bool active() const { return on; }
+    template<int D>
+    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
+    {
+        sum.drho += ContinuityTerm::aleFlux(t.rho, s.rho[g.j], t.shift, s.shift[g.j], g.gradW, g.Vj);
+        sum.du += ContinuityTerm::aleMomentum(t.u, s.u[g.j], t.shift, s.shift[g.j], g.gradW, g.Vj);
+    }
+    template<int D>
+    double scale(const PairTarget<D>& t) const { return rho0 * t.invRho; }
+    int channel() const { return int(Channel::shifting); }
+    int ghostChannel() const { return int(Channel::shifting); }
+    WallForcePart wallForcePart() const { return WallForcePart::none; }
 };
 
 } // namespace sph

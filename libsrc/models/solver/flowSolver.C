@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace sph
 {
@@ -53,7 +55,32 @@ double minSymmetricEigenvalue(const Eigen::Matrix<double, D, D>& B)
     }
 }
 
+// Calls f(term, index) for each term of a tuple, index a compile-time constant: the pair loop is
+// resolved at compile time over the terms, and a switched-off term costs one branch.
+template<class Tuple, class F, std::size_t... I>
+void forEachTermImpl(const Tuple& terms, F&& f, std::index_sequence<I...>)
+{
+    (f(std::get<I>(terms), std::integral_constant<std::size_t, I>{}), ...);
+}
+
+template<class Tuple, class F>
+void forEachTerm(const Tuple& terms, F&& f)
+{
+    forEachTermImpl(terms, f, std::make_index_sequence<std::tuple_size_v<Tuple>>{});
+}
+
 } // namespace
+
+FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const Tank& tank)
+{
+    FlowSettings settings;
+    settings.tank = tank;
+    settings.transport = readTransportProperties(caseDir);
+    settings.gravity = readGravity(caseDir);
+    settings.motion = readMotionProperties(caseDir, settings.gravity);
+    settings.schemes = SphSchemes::read(caseDir, tank.dx, tank.dimension, settings.transport.nu, settings.transport.c0);
+    return settings;
+}
 
 template<int D>
 FlowSolver<D>::FlowSolver(const FlowSettings& settings, const ParticleSet& fluid)
@@ -470,7 +497,10 @@ void FlowSolver<D>::updateSourceAuxiliaries(double t)
 }
 
 // ---------------------------------------------------------------------------------------------------
-// The force pass: d rho/dt, du/dt, dx/dt and each channel's power (physics.md 3.4).
+// The force pass: d rho/dt, du/dt, dx/dt and each channel's power (physics.md 3.4). The terms are the
+// classes of terms/ (pairTerm.H's concept), in a tuple whose order is the order of the sums; this loop
+// owns the neighbour iteration, the chunked reductions and the booking of every term's power from its
+// own sums, so no term writes its power by hand.
 template<int D>
 void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageInfo& info)
 {
@@ -478,17 +508,8 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     const SphSchemes& sc = settings_.schemes;
     const double rho0 = settings_.transport.rho0;
     const double K = ViscosityTerm::K(D);
-    const bool ale = sc.continuity.ale();
-    const bool tic = sc.pressureGradient.tensileControl();
-    const bool visc = sc.viscosity.enabled();
-    const bool artificial = sc.viscosity.type == ViscosityTerm::Type::artificial;
-    const bool turb = sc.turbulence.enabled();
-    const auto& diffusion = sc.densityDiffusion;
-    const bool diff = diffusion.enabled();
-    const bool lesDiffusion = diffusion.type == DensityDiffusionTerm::Type::deltaLES;
     const bool shift = sc.particleShifting.enabled();
     const bool fsOn = sc.freeSurface.enabled();
-    const double nuEff = sc.viscosity.nuEff;
     const Vec f = bodyForce(t);
     const Vec g = toDim<Vec>(settings_.gravity);
     const std::size_t firstGhost = nImagesEnd_;
@@ -496,13 +517,22 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     const bool tankFrame = settings_.motion.frame == Frame::tank;
     const Vec aTank = f - g;  // -a_T in the tank frame, 0 in the inertial frame
 
+    // The terms of the case, in the order their contributions are summed.
+    const auto terms = std::make_tuple(PressureForce{}, TensileControlCorrection{sc.pressureGradient.tensileControl()},
+                                       ContinuityDivergence{}, sc.viscosity, sc.turbulence, sc.densityDiffusion,
+                                       AleTerms{sc.continuity.ale(), rho0});
+    constexpr std::size_t nTerms = std::tuple_size_v<decltype(terms)>;
+    const PairSources<D> sources{us_.data(), uvs_.data(), dus_.data(), gradRhos_.data(), rhos_.data(), ps_.data(),
+                                 nuTs_.data(), nuDs_.data()};
+
     const std::size_t nChunks = chunkCount(N);
-    // Per chunk: channel powers, the walls' force per term (pressure, viscous, turbulent), maxima.
+    // Per chunk: channel powers, each term's force on the walls (for the walls' work), maxima.
     struct ChunkSums
     {
         ChannelArray power{};
-        Vec wallPressureForce = Vec::Zero(), wallViscousForce = Vec::Zero(), wallTurbulentForce = Vec::Zero();
+        std::array<Vec, nTerms> wallForce;
         double maxAcc = 0, maxNuT = 0, maxNuD = 0;
+        ChunkSums() { wallForce.fill(Vec::Zero()); }
     };
     std::vector<ChunkSums> chunks(nChunks);
     const bool record = recordWallForces_ && !insideStep_;
@@ -517,140 +547,77 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
         const std::size_t iEnd = std::min(N, (c + 1) * chunkSize);
         for (std::size_t i = c * chunkSize; i < iEnd; ++i)
         {
-            const Vec xi = s.x[i], ui = s.u[i];
-            const double rhoi = s.rho[i], pi = p_[i];
-            const Vec dui = du_[i];
-            const Vec gradRhoi = gradRho_[i];
-            const double nuTi = nuT_[i], nuDi = nuD_[i];
-            const bool nearSurface = fsOn && flag_[i] != SurfaceFlag::interior;
+            const double rhoi = s.rho[i];
+            const PairTarget<D> target{i, s.u[i], du_[i], gradRho_[i], rhoi, p_[i], nuT_[i], nuD_[i], 1.0 / rhoi,
+                                       rho0 / rhoi * K, fsOn && flag_[i] != SurfaceFlag::interior};
+            std::array<TermSums<D>, nTerms> sums;
+            std::array<double, nTerms> scales;
+            forEachTerm(terms, [&](const auto& term, auto k) { scales[k] = term.active() ? term.scale(target) : 0.0; });
 
-            Vec aP = Vec::Zero(), aPw = Vec::Zero(), aPtw = Vec::Zero(), aV = Vec::Zero(), aVw = Vec::Zero(),
-                aT = Vec::Zero(), aTw = Vec::Zero(), aA = Vec::Zero();
-            double dDiv = 0, dDivW = 0, dDiff = 0, dDiffW = 0, dAle = 0;
-            // The largest pair coefficients: the diffusion the time step must resolve is the pairs'
-            // (harmonic means, at most twice the smaller of the two), not a lone particle's own.
-            double pairNuT = 0, pairNuD = 0;
-            const double invRhoi = 1.0 / rhoi, viscFactori = rho0 * invRhoi * K;
-
+            const Vec xi = s.x[i];
             for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
                 const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
                 const Vec xij = xi - xs_[j];
                 const double r2 = xij.squaredNorm();
-                const double r = std::sqrt(r2);
-                const Vec gradW = kernel_.F(r) * xij;
-                const double Vj = Vs_[j];
-                const bool ghost = j >= firstGhost;
-                const Vec uji = us_[j] - ui;
-
-                // Pressure gradient and the continuity divergence (the pair whose powers cancel).
-                const double Pij = tic ? sc.pressureGradient.pairPressure(pi, ps_[j], nearSurface) : ps_[j] + pi;
-                const Vec ap = (-Pij * Vj) * gradW;
-                const double dd = ContinuityTerm::divergence(rhoi, uji, gradW, Vj);
-                if (ghost)
-                {
-                    // A ghost pair's tensile-control correction, P_ij - (p_i + p_j), is the control's,
-                    // not the wall's: booked in its channel, not in the wall force (nor, in the
-                    // inertial frame, in the walls' external work).
-                    if (tic)
-                    {
-                        const Vec apStandard = (-(ps_[j] + pi) * Vj) * gradW;
-                        aPw += apStandard;
-                        aPtw += ap - apStandard;
-                    }
-                    else aPw += ap;
-                    dDivW += dd;
-                }
-                else { aP += ap; dDiv += dd; }
-
-                if (ale)
-                {
-                    dAle += ContinuityTerm::aleFlux(rhoi, rhos_[j], dui, dus_[j], gradW, Vj);
-                    aA += ContinuityTerm::aleMomentum(ui, us_[j], dui, dus_[j], gradW, Vj);
-                }
-                if (visc || turb)
-                {
-                    const Vec uvji = uvs_[j] - ui;
-                    const Vec base = (ViscosityTerm::pi(uvji, xij, r2) * Vj) * gradW;
-                    if (visc) { if (ghost) aVw += base; else aV += base; }
-                    if (turb)
-                    {
-                        const double alpha = TurbulenceTerm::harmonicMean(nuTi, nuTs_[j]);
-                        pairNuT = std::max(pairNuT, alpha);
-                        const Vec at = alpha * base;
-                        if (ghost) aTw += at; else aT += at;
-                    }
-                }
-                if (record && ghost)
+                const PairGeometry<D> pair{j, xij, r2, kernel_.F(std::sqrt(r2)) * xij, Vs_[j], j >= firstGhost, us_[j] - target.u};
+                if (record && pair.ghost)
                 {
                     // The force on the wall is minus the ghost pair's force on the fluid particle.
-                    Vec Fv = Vec::Zero();
-                    if (visc || turb)
-                    {
-                        const Vec uvji = uvs_[j] - ui;
-                        const Vec base = (ViscosityTerm::pi(uvji, xij, r2) * Vj) * gradW;
-                        if (visc) Fv -= (m_[i] * viscFactori * nuEff) * base;
-                        if (turb) Fv -= (m_[i] * viscFactori * TurbulenceTerm::harmonicMean(nuTi, nuTs_[j])) * base;
-                    }
-                    recordWallPair(i, j, (-m_[i] * invRhoi) * ap, Fv, tank, offset);
+                    Vec Fp = Vec::Zero(), Fv = Vec::Zero();
+                    forEachTerm(terms, [&](const auto& term, auto k) {
+                        if (!term.active()) return;
+                        const Vec before = sums[k].duGhost;
+                        term.pair(sources, target, pair, sums[k]);
+                        if (term.wallForcePart() == WallForcePart::none) return;
+                        const Vec F = (-m_[i] * scales[k]) * (sums[k].duGhost - before);
+                        if (term.wallForcePart() == WallForcePart::pressure) Fp += F;
+                        else Fv += F;
+                    });
+                    recordWallPair(i, j, Fp, Fv, tank, offset);
+                    continue;
                 }
-                if (diff)
-                {
-                    const double coeff = lesDiffusion ? TurbulenceTerm::harmonicMean(nuDi, nuDs_[j]) : diffusion.coefficient;
-                    pairNuD = std::max(pairNuD, lesDiffusion ? coeff : 0.0);
-                    const double dd = coeff * diffusion.psiDotGradW(rhoi, rhos_[j], gradRhoi, gradRhos_[j], xij, r2, gradW) * Vj;
-                    if (ghost) dDiffW += dd; else dDiff += dd;
-                }
+                forEachTerm(terms, [&](const auto& term, auto k) {
+                    if (term.active()) term.pair(sources, target, pair, sums[k]);
+                });
             }
 
-            // Assemble: 1/rho_i for the pressure gradient, (rho0/rho_i) K for the viscous terms.
-            const double invRho = 1.0 / rhoi;
-            const double viscFactor = rho0 * invRho * K;
-            aP *= invRho;
-            aPw *= invRho;
-            aPtw *= invRho;
-            aV *= viscFactor * nuEff;
-            aVw *= viscFactor * nuEff;
-            aT *= viscFactor;
-            aTw *= viscFactor;
-            aA *= rho0 * invRho;
-            const Vec acc = aP + aPw + aPtw + aV + aVw + aT + aTw + aA + f;
-            out.du[i] = acc;
-            out.drho[i] = dDiv + dDivW + dDiff + dDiffW + dAle;
-            out.dx[i] = shift ? Vec(ui + dui) : ui;
-
-            // Powers: m u . a for momentum contributions, m p/rho^2 . drho for continuity ones.
+            // Assemble, and book each term's power from its own sums: m u . du for its momentum part,
+            // m p/rho^2 drho for its continuity part; the ghost pairs' share in the term's ghost channel.
             const double mi = m_[i];
-            const double e = mi * pi * invRho * invRho;
+            const double e = mi * target.p * target.invRho * target.invRho;
             auto& P = cs.power;
-            // The ghosts' share of the density diffusion is the wall's: their density carries the
-            // hydrostatic correction for the walls' acceleration, which the fluid need not be in.
-            P[int(Channel::wall)] += mi * ui.dot(aPw) + e * (dDivW + dDiffW);
-            if (tic) P[int(Channel::tensileControl)] += mi * ui.dot(aP + aPtw) + e * dDiv;
-            if (visc) P[int(artificial ? Channel::artificialViscosity : Channel::viscous)] += mi * ui.dot(aV + aVw);
-            if (turb) P[int(Channel::turbulent)] += mi * ui.dot(aT + aTw);
-            if (diff) P[int(Channel::densityDiffusion)] += e * dDiff;
+            Vec acc = Vec::Zero();
+            double drho = 0;
+            forEachTerm(terms, [&](const auto& term, auto k) {
+                if (!term.active()) return;
+                const Vec du = scales[k] * sums[k].du, duGhost = scales[k] * sums[k].duGhost;
+                acc += du + duGhost;
+                drho += sums[k].drho + sums[k].drhoGhost;
+                if (term.channel() != conservative) P[term.channel()] += mi * target.u.dot(du) + e * sums[k].drho;
+                if (term.ghostChannel() != conservative) P[term.ghostChannel()] += mi * target.u.dot(duGhost) + e * sums[k].drhoGhost;
+                if (term.wallForcePart() != WallForcePart::none) cs.wallForce[k] += mi * duGhost;
+            });
+            acc += f;
+            out.du[i] = acc;
+            out.drho[i] = drho;
+            out.dx[i] = shift ? Vec(target.u + target.shift) : target.u;
             // The transport velocity moves the particle through the gravity potential: -m g.du.
-            if (ale) P[int(Channel::shifting)] += mi * ui.dot(aA) + e * dAle;
-            if (shift) P[int(Channel::shifting)] -= mi * g.dot(dui);
-            if (tankFrame) P[int(Channel::external)] += mi * ui.dot(aTank);
-            cs.wallPressureForce += mi * aPw;
-            cs.wallViscousForce += mi * aVw;
-            cs.wallTurbulentForce += mi * aTw;
+            if (shift) P[int(Channel::shifting)] -= mi * g.dot(target.shift);
+            if (tankFrame) P[int(Channel::external)] += mi * target.u.dot(aTank);
             cs.maxAcc = std::max(cs.maxAcc, acc.norm());
-            cs.maxNuT = std::max(cs.maxNuT, pairNuT);
-            cs.maxNuD = std::max(cs.maxNuD, pairNuD);
+            cs.maxNuT = std::max(cs.maxNuT, std::get<4>(terms).active() ? sums[4].pairMax : 0.0);
+            cs.maxNuD = std::max(cs.maxNuD, std::get<5>(terms).active() ? sums[5].pairMax : 0.0);
         }
     }
 
     info = StageInfo{};
-    Vec Fp = Vec::Zero(), Fv = Vec::Zero(), Ft = Vec::Zero();
+    std::array<Vec, nTerms> wallForce;
+    wallForce.fill(Vec::Zero());
     for (const auto& cs : chunks)
     {
         for (int k = 0; k < nChannels; ++k) info.power[k] += cs.power[k];
-        Fp += cs.wallPressureForce;
-        Fv += cs.wallViscousForce;
-        Ft += cs.wallTurbulentForce;
+        for (std::size_t k = 0; k < nTerms; ++k) wallForce[k] += cs.wallForce[k];
         info.maxAcceleration = std::max(info.maxAcceleration, cs.maxAcc);
         info.maxNuT = std::max(info.maxNuT, cs.maxNuT);
         info.maxNuDelta = std::max(info.maxNuDelta, cs.maxNuD);
@@ -659,13 +626,16 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     {
         // In the inertial frame the walls' work F.U_w is the external power; the rest of each term's
         // ghost-pair power stays in its own channel.
-        info.power[int(Channel::external)] = (Fp + Fv + Ft).dot(Uw);
-        info.power[int(Channel::wall)] -= Fp.dot(Uw);
-        if (visc) info.power[int(artificial ? Channel::artificialViscosity : Channel::viscous)] -= Fv.dot(Uw);
-        if (turb) info.power[int(Channel::turbulent)] -= Ft.dot(Uw);
+        forEachTerm(terms, [&](const auto& term, auto k) {
+            if (!term.active() || term.wallForcePart() == WallForcePart::none) return;
+            const double work = wallForce[k].dot(Uw);
+            info.power[int(Channel::external)] += work;
+            info.power[term.ghostChannel()] -= work;
+        });
     }
 }
 
+// ---------------------------------------------------------------------------------------------------
 // The pair force a ghost exerts on fluid particle i, booked on the wall(s) that made the ghost: one
 // per mirrored axis, on the side the ghost lies beyond. A ghost mirrored through one wall gives that
 // wall the whole force; a corner ghost, mirrored through several, gives each wall the component along

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -45,6 +46,11 @@ struct FlowSettings
     MotionProperties motion;
     TimeStepControls timeStep;
 };
+
+// The settings every application that builds a solver reads from a case: constant/transportProperties,
+// constant/g, constant/motionProperties and system/sphSchemes, for `tank` (constant/tank). The time-step
+// controls stay at their defaults: they come from controlDict, which only the solver's time loop reads.
+FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const Tank& tank);
 
 // Why a run had to stop.
 struct FlowFailure : public std::runtime_error

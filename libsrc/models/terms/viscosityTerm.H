@@ -12,6 +12,8 @@
 #pragma once
 
 #include "dictionary.H"
+#include "energyChannels.H"
+#include "pairTerm.H"
 
 namespace sph
 {
@@ -52,6 +54,28 @@ struct ViscosityTerm
     {
         return -uji.dot(xij) / r2;
     }
+
+    // pi_ij gradW_ij V_j with the viscous velocities (no slip: the ghosts' 2 U_w - u): the pair sum that
+    // the laminar, artificial and turbulent viscosities share.
+    template<int D>
+    static Eigen::Matrix<double, D, 1> pairSum(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g)
+    {
+        const Eigen::Matrix<double, D, 1> uvji = s.uViscous[g.j] - t.u;
+        return (pi(uvji, g.xij, g.r2) * g.Vj) * g.gradW;
+    }
+
+    // -- as a pair term (pairTerm.H)
+    bool active() const { return enabled(); }
+    template<int D>
+    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
+    {
+        sum.add(g.ghost, pairSum(s, t, g));
+    }
+    template<int D>
+    double scale(const PairTarget<D>& t) const { return t.viscFactor * nuEff; }
+    int channel() const { return int(type == Type::artificial ? Channel::artificialViscosity : Channel::viscous); }
+    int ghostChannel() const { return channel(); }
+    WallForcePart wallForcePart() const { return WallForcePart::viscous; }
 };
 
 } // namespace sph

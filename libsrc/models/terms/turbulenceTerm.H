@@ -9,6 +9,11 @@
 
 #include "dictionary.H"
 
+#include <algorithm>
+#include "energyChannels.H"
+#include "pairTerm.H"
+#include "viscosityTerm.H"
+
 namespace sph
 {
 
@@ -37,6 +42,22 @@ struct TurbulenceTerm
     double nuT(double normD) const { return Cs * Cs * l * l * normD; }
 
     static double harmonicMean(double a, double b) { return a + b > 0 ? 2 * a * b / (a + b) : 0.0; }
+
+    // -- as a pair term (pairTerm.H): the viscous pair sum with alpha_ij; the largest alpha_ij is the
+    // diffusivity the time step must resolve (the pairs', at most twice the smaller of the two).
+    bool active() const { return enabled(); }
+    template<int D>
+    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
+    {
+        const double alpha = harmonicMean(t.nuT, s.nuT[g.j]);
+        sum.pairMax = std::max(sum.pairMax, alpha);
+        sum.add(g.ghost, Eigen::Matrix<double, D, 1>(alpha * ViscosityTerm::pairSum(s, t, g)));
+    }
+    template<int D>
+    double scale(const PairTarget<D>& t) const { return t.viscFactor; }
+    int channel() const { return int(Channel::turbulent); }
+    int ghostChannel() const { return int(Channel::turbulent); }
+    WallForcePart wallForcePart() const { return WallForcePart::viscous; }
 };
 
 } // namespace sph
