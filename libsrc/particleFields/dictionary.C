@@ -1,6 +1,8 @@
 // sloshSPH: the dictionary reader and writer (OpenFOAM syntax). See dictionary.H for what is supported.
 #include "dictionary.H"
 
+#include "durableFile.H"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -1473,17 +1475,7 @@ void writeDictionaryFile(const fs::path& file, const Dictionary& dict, const Foa
 
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
     const fs::path temporary = file.string() + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text.str();
-        out.close();
-        if (!out)
-        {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw IOError(file.string(), 0, "", "cannot write file (via " + temporary.string() + ")");
-        }
-    }
+    writeFileDurably(temporary, text.str());  // on the disk before the rename publishes it
     std::error_code ec;
     fs::rename(temporary, file, ec);
     if (ec)

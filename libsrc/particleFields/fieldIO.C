@@ -1,6 +1,7 @@
 #include "fieldIO.H"
 
 #include "dictionary.H"
+#include "durableFile.H"
 
 #include <algorithm>
 #include <cerrno>
@@ -23,28 +24,33 @@ namespace
 
 constexpr const char* archString = "LSB;label=64;scalar=64";
 
-// Fields are written to a temporary name and renamed, so a crash never leaves a half-written file.
+// Fields are written to a temporary name, flushed to the disk and renamed, so that neither a crash of
+// the process nor one of the machine leaves a half-written file under the field's name.
 template<class WriteBody>
 void writeFile(const fs::path& file, const std::string& className, const FieldWriteOptions& o, WriteBody body)
 {
     const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid());
+    // Built in memory and written with POSIX calls: their errno names the cause of a failure exactly.
+    std::ostringstream os(std::ios::binary);
+    FoamFileHeader header;
+    header.format = o.format == WriteFormat::binary ? "binary" : "ascii";
+    header.className = className;
+    header.location = o.location;
+    header.object = file.filename().string();
+    if (o.format == WriteFormat::binary) header.arch = archString;
+    writeFoamFileHeader(os, header);
+    os << "\n";
+    body(os);
+    os << "\n\n";
+    writeFoamFileFooter(os);
+    writeFileDurably(tmp, os.str());
+    errno = 0;
+    if (::rename(tmp.c_str(), file.c_str()) != 0)
     {
-        std::ofstream os(tmp, std::ios::binary);
-        if (!os) throw IOError(file.string(), 0, "", "cannot open for writing");
-        FoamFileHeader header;
-        header.format = o.format == WriteFormat::binary ? "binary" : "ascii";
-        header.className = className;
-        header.location = o.location;
-        header.object = file.filename().string();
-        if (o.format == WriteFormat::binary) header.arch = archString;
-        writeFoamFileHeader(os, header);
-        os << "\n";
-        body(os);
-        os << "\n\n";
-        writeFoamFileFooter(os);
-        if (!os) throw IOError(file.string(), 0, "", "write failed");
+        const std::string cause = lastErrorCause();
+        ::unlink(tmp.c_str());
+        throw IOError(file.string(), 0, "", "cannot rename " + tmp.string() + " into place: " + cause);
     }
-    fs::rename(tmp, file);
 }
 
 template<class T>

@@ -39,4 +39,5 @@ void readFieldFile(const std::filesystem::path& file, ParticleSet& set);
 
 WriteFormat parseWriteFormat(const std::string& word);  // "ascii" | "binary"
 
+
 } // namespace sph

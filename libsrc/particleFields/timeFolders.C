@@ -1,5 +1,7 @@
 #include "timeFolders.H"
 
+#include "durableFile.H"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -168,12 +170,19 @@ void writeTimeFolder(const fs::path& caseDir, const std::string& name, const std
     header.object = "time";
     header.location = name + "/uniform";
     writeDictionaryFile(staging / "uniform" / "time", uniformTime, header);
+    // The files are fsync'ed as they are written; their folders' entries too, before the rename
+    // publishes the folder, so that a machine crash cannot leave a complete-looking folder with empty or
+    // missing files (a cost of one fsync per file and folder per write; no test can crash a machine).
+    for (const ParticleSet* set : sets) syncFolder(staging / set->name());
+    syncFolder(staging / "uniform");
+    syncFolder(staging);
 
     // Swap into place: an existing folder of that name is moved aside first, and removed only after
     // the new one is in place, so some complete folder of every earlier time always exists.
     fs::remove_all(old);
     if (fs::exists(final)) fs::rename(final, old);
     fs::rename(staging, final);
+    syncFolder(caseDir);  // the rename itself
     fs::remove_all(old);
 }
 

@@ -435,6 +435,60 @@ TEST_F(EnergyBudgetTest, MalformedRowsAreIOErrorsNamingFileAndLine)
     }
 }
 
+// What a run stopped by a full disk leaves: the last row cut short. It is dropped with a warning naming
+// the file and the line; the rows before it are read as they are.
+TEST_F(EnergyBudgetTest, ATornLastRowIsDroppedWithAWarning)
+{
+    const std::string whole = model_.file(0, 10);  // line 1 header, lines 2-12 rows
+    const std::string row = model_.row(11 * h);
+    struct Torn
+    {
+        std::string name, tail;
+    };
+    // Cut after 15 of the 24 columns; inside a number ("1.2e"), with and without its newline; inside the
+    // last column, where the count is right but the newline is missing.
+    std::size_t at = 0;
+    for (int k = 0; k < 15; ++k) at = row.find('\t', at) + 1;
+    const std::string inExponent = model_.row(11 * h).substr(0, at) + "1.2e";
+    const std::vector<Torn> cases{{"fewerColumns", row.substr(0, at - 1)},
+                                  {"fewerColumnsWithNewline", row.substr(0, at - 1) + "\n"},
+                                  {"insideANumber", inExponent},
+                                  {"insideANumberWithNewline", inExponent + "\n"},
+                                  {"lastColumn", row.substr(0, row.size() - 3)}};
+    for (const Torn& c : cases)
+    {
+        SCOPED_TRACE(c.name);
+        const fs::path file = write("postProcessing/energy/0/energy.dat", whole + c.tail);
+        sph::EnergySeries s;
+        ASSERT_NO_THROW(s = sph::readEnergySeries(case_ / "postProcessing/energy"));
+        ASSERT_EQ(s.size(), 11u);
+        EXPECT_NEAR(s.time(10), 10 * h, 1e-12);
+        ASSERT_EQ(s.warnings.size(), 1u);
+        EXPECT_NE(s.warnings[0].find(file.string() + ":13: dropped the last row"), std::string::npos) << s.warnings[0];
+    }
+    // Blank lines after the torn row do not make it a row in the middle.
+    write("postProcessing/energy/0/energy.dat", whole + row.substr(0, at - 1) + "\n\n  \n");
+    EXPECT_EQ(sph::readEnergySeries(case_ / "postProcessing/energy").size(), 11u);
+    // No cut leaves more columns than the header, or a bad field before the last one: errors even when last.
+    write("postProcessing/energy/0/energy.dat", whole + row + "\t0\n");
+    EXPECT_THROW(sph::readEnergySeries(case_ / "postProcessing/energy"), sph::IOError);
+    write("postProcessing/energy/0/energy.dat", whole + "1.2e" + row.substr(row.find('\t')) + "\n");
+    EXPECT_THROW(sph::readEnergySeries(case_ / "postProcessing/energy"), sph::IOError);
+}
+
+TEST_F(EnergyBudgetTest, ProgramWarnsOfATornLastRowAndGoesOn)
+{
+    writeRestartedRun();
+    // The first run's file, cut in its last row as a full disk cuts it.
+    const fs::path first = case_ / "postProcessing/energy/0/energy.dat";
+    const std::string text = readFile(first);
+    write("postProcessing/energy/0/energy.dat", text.substr(0, text.size() - 40));
+    const auto r = run("");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.err.find("Warning: " + first.string() + ":552: dropped the last row"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("Energy budget from t = 0 to 12"), std::string::npos) << r.out;
+}
+
 TEST_F(EnergyBudgetTest, ProgramWritesTheBudgetEventsAndPlots)
 {
     ASSERT_TRUE(fs::exists(program)) << program << " is not built (cmake --build ... --target energyBudget)";

@@ -1,5 +1,6 @@
 // sphFlow as a user runs it: restart bit-exactness and recovery of an interrupted overwrite,
-// thread-count independence, stopAt writeNow on a running case, and the errors bad dictionaries get.
+// thread-count independence, stopAt writeNow and SIGTERM on a running case, the errors bad dictionaries
+// and bad start folders get, and what a failed, full or unwritable case keeps.
 #include "programRunner.H"
 #include "dictionary.H"
 #include "fieldIO.H"
@@ -7,13 +8,19 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -37,6 +44,69 @@ void writeFile(const fs::path& p, const std::string& text)
 // Runs a command; returns its exit status. Output goes to `log`.
 int run(const std::string& command, const fs::path& log) { return sph::testing::runLogged(command, log); }
 
+// Starts sphFlow on `dir` in the background, stdout and stderr into `log`; returns its pid (the
+// program's own, not a shell's, so that a signal sent to it reaches sphFlow).
+pid_t startSphFlow(const fs::path& dir, const fs::path& log)
+{
+    const std::string program = bin + "/sphFlow", caseDir = dir.string();
+    const pid_t pid = fork();
+    if (pid == 0)
+    {
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd < 0) _exit(126);
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        execl(program.c_str(), program.c_str(), "-case", caseDir.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
+// Runs sphFlow on `dir` with every file it writes limited to `maxFileBytes` (RLIMIT_FSIZE, with SIGXFSZ
+// ignored: a write past the limit then fails with EFBIG, as one on a full disk fails with ENOSPC, part
+// written and the rest refused). Its output goes through a pipe, which the limit does not cover, into
+// `log`. Returns the exit status, -1 when it did not exit.
+int runSphFlowWithFileSizeLimit(const fs::path& dir, rlim_t maxFileBytes, const fs::path& log)
+{
+    const std::string program = bin + "/sphFlow", caseDir = dir.string();
+    int output[2];
+    if (::pipe(output) != 0) return -1;
+    const pid_t pid = fork();
+    if (pid == 0)
+    {
+        ::close(output[0]);
+        ::dup2(output[1], 1);
+        ::dup2(output[1], 2);
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{maxFileBytes, maxFileBytes};
+        if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
+        execl(program.c_str(), program.c_str(), "-case", caseDir.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    ::close(output[1]);
+    std::ofstream out(log, std::ios::binary);
+    char buffer[4096];
+    for (ssize_t n; (n = ::read(output[0], buffer, sizeof buffer)) != 0;)
+    {
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) break;
+        out.write(buffer, n);
+    }
+    ::close(output[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every file under `dir` with its bytes, to compare a folder before and after a run.
+std::map<std::string, std::string> folderContents(const fs::path& dir)
+{
+    std::map<std::string, std::string> contents;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) contents[fs::relative(e.path(), dir).string()] = readFile(e.path());
+    return contents;
+}
+
 std::string controlDict(double endTime, const std::string& extra = "")
 {
     std::ostringstream os;
@@ -45,6 +115,16 @@ std::string controlDict(double endTime, const std::string& extra = "")
           " writePrecision 17; timeFormat general; timePrecision 6; maxCFL 1; logInterval 50;\n"
           "functions { energy { type energy; } }\n" << extra;
     return os.str();
+}
+
+// controlDict(endTime) with its writeInterval and, when given, its function objects replaced.
+std::string controlDictWriting(double endTime, const std::string& writeInterval, const std::string& functions = "")
+{
+    std::string text = controlDict(endTime);
+    text.replace(text.find("writeInterval 0.02"), 18, "writeInterval " + writeInterval);
+    const std::string energyOnly = "functions { energy { type energy; } }";
+    if (!functions.empty()) text.replace(text.find(energyOnly), energyOnly.size(), functions);
+    return text;
 }
 
 // A small tank (200 particles) with a meniscus, so that the flow is not at rest.
@@ -190,7 +270,7 @@ TEST(SphFlow, StopAtWriteNowWritesAndStops)
     fs::remove_all(dir);
 }
 
-TEST(SphFlow, AFailingRunSaysWhyAndKeepsItsLastGoodState)
+TEST(SphFlow, AFailingRunSaysWhyAndLeavesItsStartFolderAsItWas)
 {
     const fs::path dir = makeCase("blowUp", 0.04);
     // One particle shot upward at 1000 m/s: in its first step it passes the ceiling by far more than a
@@ -202,18 +282,242 @@ TEST(SphFlow, AFailingRunSaysWhyAndKeepsItsLastGoodState)
     sph::FieldWriteOptions o;
     o.location = "0/fluid";
     sph::writeVectorField(dir / "0/fluid/U", fluid.vectorField("U"), o);
+    const auto startFolder = folderContents(dir / "0");
     EXPECT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 1);
     const std::string log = readFile(dir / "log.sphFlow");
     // It says where and when (here the flying particle's density goes negative before it is checked
     // against the ceiling; either is a stop).
     EXPECT_NE(log.find("the run cannot go on at time 0 (step 0)"), std::string::npos) << log;
     EXPECT_NE(log.find("particle id"), std::string::npos) << log;
-    EXPECT_NE(log.find("the last good state is in time folder 0"), std::string::npos) << log;
-    // The state written is the last good one: the start, with its particles all there.
-    const auto sets = sph::readTimeFolder(dir, sph::listTimes(dir).back().name);
+    // It failed in its first step: the last good state is the start folder, which a failed run must not
+    // rewrite (p recomputed, deltaT 0 in uniform/time).
+    EXPECT_NE(log.find("the last good state is the start folder 0, left as it was"), std::string::npos) << log;
+    EXPECT_TRUE(folderContents(dir / "0") == startFolder) << "the failed run changed the start folder 0";
+    EXPECT_EQ(sph::listTimes(dir).size(), 1u);
+    fs::remove_all(dir);
+}
+
+// -- the start folder is checked before the run spends time on it, and before it writes anything
+
+TEST(SphFlowStart, AStartFolderWithoutUniformTimeIsAnError)
+{
+    const fs::path dir = makeCase("noUniformTime", 0.01);
+    fs::remove(dir / "0/uniform/time");
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find("FATAL"), std::string::npos) << log;
+    EXPECT_NE(log.find((dir / "0/uniform/time").string()), std::string::npos) << log;
+    EXPECT_NE(log.find("the start time folder 0 has no uniform/time"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "postProcessing")) << "the run wrote output before failing";
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowStart, AUniformTimeValueOtherThanItsFolderNameIsAnError)
+{
+    // 0/ copied by hand to 0.02: its uniform/time still says 0, where the run would restart and then
+    // overwrite the folders after 0.
+    const fs::path dir = makeCase("valueNotName", 0.04);
+    fs::copy(dir / "0", dir / "0.02", fs::copy_options::recursive);
+    const auto copied = folderContents(dir / "0.02");
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find((dir / "0.02/uniform/time").string()), std::string::npos) << log;
+    EXPECT_NE(log.find("value 0 is not the time of its folder 0.02"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "postProcessing")) << "the run wrote output before failing";
+    EXPECT_TRUE(folderContents(dir / "0.02") == copied);
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowStart, EndTimeNotAfterTheLatestTimeIsAnErrorBeforeAnythingIsWritten)
+{
+    const fs::path dir = makeCase("endBeforeLatest", 0.002);
+    writeFile(dir / "system/controlDict", controlDictWriting(0.002, "0.002"));
+    ASSERT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0) << readFile(dir / "log.sphFlow");
+    const fs::path energyFile = dir / "postProcessing/energy/0/energy.dat";
+    const std::string energy = readFile(energyFile);
+    ASSERT_FALSE(energy.empty());
+    const auto latest = folderContents(dir / "0.002");
+    for (const std::string endTime : {"0.001", "0.002"})
+    {
+        SCOPED_TRACE("endTime " + endTime);
+        writeFile(dir / "system/controlDict", controlDictWriting(std::stod(endTime), "0.002"));
+        EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow.again"), 0);
+        const std::string log = readFile(dir / "log.sphFlow.again");
+        EXPECT_NE(log.find("controlDict"), std::string::npos) << log;
+        EXPECT_NE(log.find("endTime " + endTime + " is not after the start time 0.002"), std::string::npos) << log;
+        // Nothing opened, nothing truncated: the earlier run's output is as it was.
+        EXPECT_FALSE(fs::exists(dir / "postProcessing/energy/0.002"));
+        EXPECT_EQ(readFile(energyFile), energy);
+        EXPECT_TRUE(folderContents(dir / "0.002") == latest);
+    }
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowStart, AParticleOutsideTheTankIsAnError)
+{
+    const fs::path dir = makeCase("outsideTank", 0.01);
+    sph::ParticleSet fluid = sph::readTimeFolder(dir, "0")[0];
+    fluid.positions()[7] = sph::vector(0.04, 0.5, 0);  // the tank's ceiling is at y = 0.08
+    sph::FieldWriteOptions o;
+    o.format = sph::WriteFormat::binary;
+    o.location = "0/fluid";
+    sph::writeVectorField(dir / "0/fluid/positions", fluid.positions(), o);
+    const auto startFolder = folderContents(dir / "0");
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find((dir / "0/fluid").string()), std::string::npos) << log;
+    EXPECT_NE(log.find("positions"), std::string::npos) << log;
+    EXPECT_NE(log.find("above the wall yMax"), std::string::npos) << log;
+    EXPECT_TRUE(folderContents(dir / "0") == startFolder);
+    fs::remove_all(dir);
+}
+
+// -- stopping from outside
+
+TEST(SphFlow, SigtermWritesTheCurrentStateAndStops)
+{
+    const fs::path dir = makeCase("sigterm", 100.0);
+    const pid_t pid = startSphFlow(dir, dir / "log.sphFlow");
+    ASSERT_GT(pid, 0);
+    // Once it is well into the run (its first write), stop it as a batch system or `kill` would.
+    for (int k = 0; k < 600 && !fs::exists(dir / "0.02"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(fs::exists(dir / "0.02"));
+    ASSERT_EQ(::kill(pid, SIGTERM), 0);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping: " << log;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << log;
+    // The state at the end of the step in progress, written completely, named in the log.
+    const auto times = sph::listTimes(dir);
+    ASSERT_GE(times.size(), 2u);
+    EXPECT_GE(times.back().value, 0.02);
+    EXPECT_LT(times.back().value, 100.0);
+    EXPECT_NE(log.find("SIGTERM: stopped at time"), std::string::npos) << log;
+    EXPECT_NE(log.find("the state is in time folder " + times.back().name + "\n"), std::string::npos) << log;
+    const auto sets = sph::readTimeFolder(dir, times.back().name);
     ASSERT_EQ(sets.size(), 1u);
-    EXPECT_EQ(sets[0].size(), fluid.size());
-    EXPECT_EQ(sets[0].vectorField("U")[fluid.size() - 1][1], 1000.0);
+    EXPECT_EQ(sets[0].size(), sph::readTimeFolder(dir, "0")[0].size());
+    // It is a state to go on from.
+    writeFile(dir / "system/controlDict", controlDict(times.back().value + 0.002));
+    EXPECT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow.restart"), 0) << readFile(dir / "log.sphFlow.restart");
+    EXPECT_NE(readFile(dir / "log.sphFlow.restart").find("Starting from time " + times.back().name + " "), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(SphFlow, AsciiBelowPrecision17WarnsThatRestartsAreNotExact)
+{
+    const fs::path dir = makeCase("asciiPrecision", 0.001);
+    const std::string warning = "restarts from ascii time folders are exact only at writePrecision 17";
+    for (const auto& [format, expectWarning] :
+         std::vector<std::pair<std::string, bool>>{{"ascii; writePrecision 8", true}, {"ascii; writePrecision 17", false},
+                                                   {"binary; writePrecision 8", false}})
+    {
+        SCOPED_TRACE("writeFormat " + format);
+        std::string text = controlDictWriting(0.001, "0.001");
+        text.replace(text.find("binary; writePrecision 17"), 25, format);
+        writeFile(dir / "system/controlDict", text);
+        fs::remove_all(dir / "0.001");
+        ASSERT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0) << readFile(dir / "log.sphFlow");
+        const std::string log = readFile(dir / "log.sphFlow");
+        EXPECT_EQ(log.find(warning) != std::string::npos, expectWarning) << log;
+    }
+    fs::remove_all(dir);
+}
+
+// -- a full disk or an unwritable case: the cause named, the earlier folders and energy.dat usable
+
+TEST(SphFlowFullDisk, AnEnergyFileOnAFullDiskNamesTheCause)
+{
+    if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full to write to";
+    const fs::path dir = makeCase("energyDiskFull", 0.04);
+    const auto startFolder = folderContents(dir / "0");
+    // Every write to /dev/full fails with ENOSPC.
+    const fs::path energyFile = dir / "postProcessing/energy/0/energy.dat";
+    fs::create_directories(energyFile.parent_path());
+    fs::create_symlink("/dev/full", energyFile);
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find("FATAL"), std::string::npos) << log;
+    EXPECT_NE(log.find(energyFile.string()), std::string::npos) << log;
+    EXPECT_NE(log.find("No space left on device"), std::string::npos) << log;
+    EXPECT_TRUE(folderContents(dir / "0") == startFolder);
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowFullDisk, ATimeFolderThatDoesNotFitNamesTheCauseAndKeepsTheEarlierOnes)
+{
+    const fs::path dir = makeCase("timeFolderDiskFull", 0.002);
+    writeFile(dir / "system/controlDict", controlDictWriting(0.002, "0.002", "functions { }"));
+    ASSERT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0) << readFile(dir / "log.sphFlow");
+    const auto earlier = folderContents(dir / "0.002");
+    // The vector fields of 200 particles take 4800 bytes: the next folder cannot be written.
+    writeFile(dir / "system/controlDict", controlDictWriting(0.004, "0.002", "functions { }"));
+    EXPECT_NE(runSphFlowWithFileSizeLimit(dir, 4096, dir / "log.sphFlow.full"), 0);
+    const std::string log = readFile(dir / "log.sphFlow.full");
+    EXPECT_NE(log.find((dir / ".0.004.writing/fluid/").string()), std::string::npos) << log;
+    EXPECT_NE(log.find("cannot write: File too large"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "0.004")) << "a time folder was published without all of its fields";
+    EXPECT_TRUE(folderContents(dir / "0.002") == earlier);
+    // With space again, the run goes on from the last complete folder.
+    EXPECT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow.again"), 0) << readFile(dir / "log.sphFlow.again");
+    EXPECT_NE(readFile(dir / "log.sphFlow.again").find("Starting from time 0.002 "), std::string::npos);
+    EXPECT_TRUE(fs::is_directory(dir / "0.004/fluid"));
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowFullDisk, AnEnergyFileCutByAFullDiskStaysUsable)
+{
+    const fs::path dir = makeCase("energyCut", 0.02);
+    writeFile(dir / "system/controlDict", controlDictWriting(0.02, "0.01"));
+    // A row per step (about 450 bytes): energy.dat outgrows the limit, the fields (5 kB) fit under it.
+    EXPECT_NE(runSphFlowWithFileSizeLimit(dir, 6000, dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    const fs::path energyFile = dir / "postProcessing/energy/0/energy.dat";
+    EXPECT_NE(log.find(energyFile.string()), std::string::npos) << log;
+    EXPECT_NE(log.find("File too large"), std::string::npos) << log;
+    const std::string energy = readFile(energyFile);
+    ASSERT_EQ(energy.size(), 6000u) << "the limit did not cut energy.dat";
+    ASSERT_NE(energy.back(), '\n') << "cut at a row's end: no torn row to test";
+    // energyBudget reads the whole rows, and says which row it dropped.
+    const auto budget = sph::testing::runCaptured(bin + "/energyBudget -case " + dir.string(), dir);
+    EXPECT_EQ(budget.status, 0) << budget.out << budget.err;
+    EXPECT_NE(budget.err.find(energyFile.string()), std::string::npos) << budget.err;
+    EXPECT_NE(budget.err.find("dropped the last row"), std::string::npos) << budget.err;
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowUnwritable, AReadOnlyCaseFolderNamesTheCause)
+{
+    if (::geteuid() == 0) GTEST_SKIP() << "root writes into a read-only folder (APostProcessingPathThatIsAFile... tests the same as root)";
+    const fs::path dir = makeCase("readOnly", 0.01);
+    const auto startFolder = folderContents(dir / "0");
+    const fs::path logFile = dir.string() + ".log";  // outside the read-only case
+    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), logFile), 0);
+    fs::permissions(dir, fs::perms::owner_all);
+    const std::string log = readFile(logFile);
+    EXPECT_NE(log.find("FATAL"), std::string::npos) << log;
+    EXPECT_NE(log.find(dir.string()), std::string::npos) << log;
+    EXPECT_NE(log.find("Permission denied"), std::string::npos) << log;
+    EXPECT_TRUE(folderContents(dir / "0") == startFolder);
+    fs::remove(logFile);
+    fs::remove_all(dir);
+}
+
+TEST(SphFlowUnwritable, APostProcessingPathThatIsAFileNamesTheCause)
+{
+    // What a user can do to a case as root, where a read-only folder does not stop writes: a file where
+    // the function objects need a folder (ENOTDIR).
+    const fs::path dir = makeCase("postProcessingFile", 0.01);
+    const auto startFolder = folderContents(dir / "0");
+    std::ofstream(dir / "postProcessing") << "not a folder\n";
+    EXPECT_NE(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0);
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find("FATAL"), std::string::npos) << log;
+    EXPECT_NE(log.find((dir / "postProcessing").string()), std::string::npos) << log;
+    EXPECT_NE(log.find("Not a directory"), std::string::npos) << log;
+    EXPECT_TRUE(folderContents(dir / "0") == startFolder);
     fs::remove_all(dir);
 }
 

@@ -17,15 +17,34 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <set>
 
 namespace fs = std::filesystem;
 using namespace sph;
 
 namespace
 {
+
+// The SIGINT or SIGTERM received, read by the time loop between steps: a handler can safely do no more.
+volatile std::sig_atomic_t stopSignal = 0;
+
+void requestStop(int signal) { stopSignal = signal; }
+
+void installStopHandlers()
+{
+    struct sigaction action = {};
+    action.sa_handler = requestStop;
+    sigemptyset(&action.sa_mask);
+    // SA_RESETHAND: a second signal of the same kind stops at once (time folders are renamed into place
+    // only when complete, so that loses no folder); SA_RESTART: a write in progress is not cut short.
+    action.sa_flags = SA_RESTART | SA_RESETHAND;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
 
 struct StartPoint
 {
@@ -38,7 +57,32 @@ struct StartPoint
     bool hasEnergyReference = false;
 };
 
-StartPoint readStart(const fs::path& caseDir, const ControlDict& control)
+// True when some time format (general, fixed or scientific, 1 to 17 digits) prints `value` as `name`:
+// the folder is named after that time, whatever timeFormat wrote it.
+bool printsAs(double value, const std::string& name)
+{
+    for (const TimeFormatKind kind : {TimeFormatKind::general, TimeFormatKind::fixed, TimeFormatKind::scientific})
+        for (int precision = 1; precision <= 17; ++precision)
+            if (timeName(value, TimeFormat{kind, precision}) == name) return true;
+    return false;
+}
+
+// A run starts from what a solver or blockParticles wrote: uniform/time is always there, and its value
+// is the time its folder is named after (else the run would restart at another time and overwrite
+// the folders of that time).
+void checkUniformTime(const fs::path& uniform, const Dictionary& u, const TimeDir& folder)
+{
+    const double value = u.getScalar("value");
+    if (!printsAs(value, folder.name) && findTime({folder}, value) == nullptr)
+    {
+        std::ostringstream os;
+        os << std::setprecision(17) << "value " << value << " is not the time of its folder " << folder.name
+           << ": expected a value that prints as " << folder.name << " (a folder renamed or copied by hand?)";
+        throw IOError(uniform.string(), u.entry("value").line, "value", os.str());
+    }
+}
+
+StartPoint readStart(const fs::path& caseDir, const ControlDict& control, const Tank& tank)
 {
     recoverInterruptedWrites(caseDir);
     const auto times = listTimes(caseDir);
@@ -68,11 +112,17 @@ StartPoint readStart(const fs::path& caseDir, const ControlDict& control)
     for (const char* f : {"U", "rho", "m"})
         if (!s.fluid.hasScalar(f) && !s.fluid.hasVector(f))
             throw IOError((caseDir / chosen.name / "fluid").string(), 0, f, "missing field");
+    checkParticleSet(s.fluid, (caseDir / chosen.name / "fluid").string(), &tank);
     const fs::path uniform = caseDir / chosen.name / "uniform" / "time";
-    if (fs::exists(uniform))
+    // Without it the step index and the integrated works would silently restart from zero.
+    if (!fs::exists(uniform))
+        throw IOError(uniform.string(), 0, "",
+                      "the start time folder " + chosen.name + " has no uniform/time (the exact time, step and "
+                      "works a run continues from; blockParticles and sphFlow write it)");
     {
         const Dictionary u = Dictionary::read(uniform);
-        s.time = u.getScalarOr("value", s.time);  // the exact time, not its rounded folder name
+        checkUniformTime(uniform, u, chosen);
+        s.time = u.getScalar("value");  // the exact time, not its rounded folder name
         s.index = u.getLabelOr("index", 0);
         u.found("name");
         u.found("deltaT");
@@ -87,6 +137,14 @@ StartPoint readStart(const fs::path& caseDir, const ControlDict& control)
             s.hasEnergyReference = true;
         }
         u.checkUnknownKeywords();
+    }
+    // Checked before anything is written: a run with nothing to do would still truncate energy.dat.
+    if (!(control.endTime > s.time))
+    {
+        std::ostringstream os;
+        os << std::setprecision(17) << "endTime " << control.endTime << " is not after the start time " << s.time
+           << " (time folder " << s.name << "): nothing to run";
+        throw IOError(control.file.string(), Dictionary::read(control.file).entry("endTime").line, "endTime", os.str());
     }
     return s;
 }
@@ -105,7 +163,13 @@ public:
         settings.motion = readMotionProperties(caseDir, settings.gravity);
         settings.schemes = SphSchemes::read(caseDir, tank.dx, D, settings.transport.nu, settings.transport.c0);
         settings.timeStep = timeStepControls();
-        start_ = readStart(caseDir, control_);
+        start_ = readStart(caseDir, control_, tank);
+        for (const TimeDir& t : listTimes(caseDir)) foldersBeforeRun_.insert(t.name);
+        // %.{p}g with p < 17 does not round-trip every double.
+        if (control_.writeOptions.format == WriteFormat::ascii && control_.writeOptions.precision < 17)
+            std::cerr << "--> sloshSPH Warning: " << control_.file.string() << ": writeFormat ascii with writePrecision "
+                      << control_.writeOptions.precision << ": restarts from ascii time folders are exact only at "
+                         "writePrecision 17 (or use writeFormat binary)\n";
         solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);
         solver_->works() = start_.works;
 
@@ -130,20 +194,38 @@ public:
         const double eps = 1e-12;  // relative tolerance for "at the write time"
 
         bool timeFolderWritten = false;  // at t: the function objects' writeTime control
+        int stoppedBy = 0;               // the signal that stopped the run
         auto writeNow = [&](double time) {
             TimeFormat& tf = control_.timeFormat;
             const std::string name = distinctTimeName(time, lastWritten, tf);
-            writeTime(time, name, index, lastDt);
+            writeTime(time, name, index, lastDt, PurgeOld::yes);
             lastWritten = time;
             lastName = name;
             timeFolderWritten = true;
         };
 
+        installStopHandlers();
         try
         {
             while (true)
             {
                 if (control_.reReadIfModified()) solver_->setTimeStepControls(timeStepControls());
+                if (stopSignal != 0)
+                {
+                    stoppedBy = stopSignal;
+                    const char* signalName = stoppedBy == SIGINT ? "SIGINT" : "SIGTERM";
+                    // Before the first step the state is the start folder's: rewriting it would change it.
+                    if (index == start_.index)
+                        std::cerr << "\n--> sloshSPH: " << signalName << " before the first step: stopping, the start folder "
+                                  << start_.name << " is left as it was\n";
+                    else
+                    {
+                        if (!timeFolderWritten) writeNow(t);
+                        std::cerr << "\n--> sloshSPH: " << signalName << ": stopped at time " << std::setprecision(10) << t
+                                  << " (step " << index << "), the state is in time folder " << lastName << "\n";
+                    }
+                    break;
+                }
                 if (control_.stopAt == ControlDict::StopAt::writeNow)
                 {
                     std::cout << "stopAt writeNow: writing time " << t << " and stopping\n";
@@ -233,6 +315,8 @@ public:
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
                   << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
                   << omp_get_max_threads() << " threads)\n";
+        // The shell's convention for a process ended by a signal: a script sees that the run did not finish.
+        if (stoppedBy != 0) return 128 + stoppedBy;
         return 0;
     }
 
@@ -243,6 +327,9 @@ private:
     std::unique_ptr<FlowSolver<D>> solver_;
     FunctionObjectList functionObjects_;
     EnergyFunctionObject* energy_ = nullptr;  // in functionObjects_: its reference goes into uniform/time
+    std::set<std::string> foldersBeforeRun_;  // a failed run leaves these as they were
+
+    enum class PurgeOld { yes, no };
 
     TimeStepControls timeStepControls() const
     {
@@ -278,7 +365,7 @@ private:
         functionObjects_.flush();
     }
 
-    void writeTime(double t, const std::string& name, long index, double dt)
+    void writeTime(double t, const std::string& name, long index, double dt, PurgeOld purge)
     {
         const ParticleSet fluid = solver_->toParticleSet("fluid");
         Dictionary u;
@@ -296,7 +383,7 @@ private:
             e.set("EC0", energy_->reference().EC);
         }
         writeTimeFolder(caseDir_, name, {&fluid}, u, control_.writeOptions);
-        purgeTimeFolders(caseDir_, control_.purgeWrite);
+        if (purge == PurgeOld::yes) purgeTimeFolders(caseDir_, control_.purgeWrite);
         functionObjects_.flush();
         const auto d = solver_->diagnostics();
         std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
@@ -305,7 +392,8 @@ private:
         std::cout << std::endl;
     }
 
-    // The last good state is written as a time folder before the run stops.
+    // The last good state is written as a time folder before the run stops, unless that would change
+    // a folder that existed before the run (the start folder, when no step was completed) or purge one.
     void fail(double t, long index, double dt, const std::string& why)
     {
         std::cerr << "\n--> sloshSPH FATAL ERROR: the run cannot go on at time " << std::setprecision(10) << t
@@ -315,8 +403,17 @@ private:
             TimeFormat tf = control_.timeFormat;
             tf.precision = std::max(tf.precision, 10);
             const std::string name = timeName(t, tf);
-            writeTime(t, name, index, dt);
-            std::cerr << "    the last good state is in time folder " << name << "\n";
+            if (index == start_.index)
+                std::cerr << "    no step was completed: the last good state is the start folder " << start_.name
+                          << ", left as it was\n";
+            else if (foldersBeforeRun_.count(name) != 0)
+                std::cerr << "    the last good state is not written: time folder " << name
+                          << " existed before this run and is left as it was\n";
+            else
+            {
+                writeTime(t, name, index, dt, PurgeOld::no);
+                std::cerr << "    the last good state is in time folder " << name << "\n";
+            }
         }
         catch (const std::exception& e)
         {

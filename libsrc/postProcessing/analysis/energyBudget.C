@@ -129,12 +129,28 @@ std::vector<double> EnergySeries::column(const std::string& name) const
 
 EnergySeries readEnergyFile(const fs::path& file)
 {
-    std::ifstream is(file);
+    std::ifstream is(file, std::ios::binary);
     if (!is) throw IOError(file.string(), 0, "", "cannot open the energy file");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(is, line);) lines.push_back(line);
+    // The function object ends every row with its newline: a last line without one was cut short.
+    is.clear();
+    is.seekg(0, std::ios::end);
+    const std::streamoff size = is.tellg();
+    char lastChar = '\n';
+    if (size > 0)
+    {
+        is.seekg(size - 1);
+        is.get(lastChar);
+    }
+    const bool endsWithNewline = lastChar == '\n';
+    int lastRowLine = 0;  // the last line that is not blank, 1-based
+    for (std::size_t k = 0; k < lines.size(); ++k)
+        if (!isBlank(lines[k])) lastRowLine = static_cast<int>(k) + 1;
+
     EnergySeries s;
-    std::string line;
     int lineNo = 0, headerLine = 0;
-    while (std::getline(is, line))
+    for (const std::string& line : lines)
     {
         ++lineNo;
         if (isBlank(line)) continue;
@@ -158,23 +174,55 @@ EnergySeries readEnergyFile(const fs::path& file)
         }
         if (line[first] == '#') continue;  // a comment after the header
 
+        // What a full disk or a killed writer leaves: the last row cut short, a prefix of a whole row (no
+        // newline, too few columns, its last field part of a number). The rows before it are whole, so the
+        // file stays usable without it; a bad row anywhere else, or any other damage, is an error.
+        const bool lastRow = lineNo == lastRowLine;
+        auto dropTornRow = [&](const std::string& what) {
+            s.warnings.push_back(file.string() + ":" + std::to_string(lineNo) + ": dropped the last row, cut short (" + what
+                                 + "): a run that stopped while writing it, e.g. on a full disk");
+        };
         std::istringstream fields(line);
         std::vector<double> row;
         row.reserve(s.columns.size());
         std::size_t count = 0;
+        std::string badField;  // the first field that is not a number
         for (std::string field; fields >> field; ++count)
         {
             double v = 0;
             if (count < s.columns.size() && !parseNumber(field, v))
-                throw IOError(file.string(), lineNo, "",
-                              "column " + std::to_string(count + 1) + " (" + s.columns[count] + "): '" + field
-                                  + "' is not a finite number");
+            {
+                badField = "column " + std::to_string(count + 1) + " (" + s.columns[count] + "): '" + field
+                           + "' is not a finite number";
+                fields >> std::ws;
+                if (!lastRow || !fields.eof()) throw IOError(file.string(), lineNo, "", badField);
+                ++count;
+                break;
+            }
             row.push_back(v);
         }
-        if (count != s.columns.size())
+        if (count > s.columns.size())
             throw IOError(file.string(), lineNo, "",
                           "expected " + std::to_string(s.columns.size()) + " columns as in the header, found "
                               + std::to_string(count));
+        if (lastRow && !endsWithNewline)
+        {
+            dropTornRow(badField.empty() ? "no newline at its end" : badField);
+            continue;
+        }
+        if (!badField.empty())
+        {
+            dropTornRow(badField);
+            continue;
+        }
+        if (count < s.columns.size())
+        {
+            const std::string what = "expected " + std::to_string(s.columns.size()) + " columns as in the header, found "
+                                     + std::to_string(count);
+            if (!lastRow) throw IOError(file.string(), lineNo, "", what);
+            dropTornRow(what);
+            continue;
+        }
         if (!s.rows.empty() && row[0] < s.rows.back()[0])
             throw IOError(file.string(), lineNo, "",
                           "time " + formatNumber(row[0]) + " goes back from " + formatNumber(s.rows.back()[0]));

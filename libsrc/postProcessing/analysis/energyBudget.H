@@ -44,7 +44,9 @@ struct EnergySeries
 
 // One energy.dat. A header line that does not start with '#', a missing column, a row with the wrong
 // number of columns, a field that is not a finite number or a time that goes back is an IOError naming
-// the file and the line. A row at the same time as the one before replaces it.
+// the file and the line. A row at the same time as the one before replaces it. The last row, when cut
+// short (no newline at its end, too few columns, a field that is not a number: what a run stopped by a
+// full disk leaves), is dropped with a warning naming the file and line, in `warnings`.
 EnergySeries readEnergyFile(const std::filesystem::path& file);
 
 // Appends `later` to `merged`, dropping the rows of `merged` at or after the first time of `later`.

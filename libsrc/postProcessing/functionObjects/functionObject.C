@@ -1,6 +1,9 @@
 #include "functionObject.H"
 
+#include "durableFile.H"
+
 #include <algorithm>
+#include <cerrno>
 #include <iomanip>
 #include <sstream>
 
@@ -157,22 +160,27 @@ std::vector<vector> FunctionObject::readVectorList(const Dictionary& dict, const
 // ---------------------------------------------------------------------------------------------------
 FunctionObjectFile::FunctionObjectFile(const fs::path& file, int precision) : file_(file)
 {
+    errno = 0;
     os_.open(file_);
-    if (!os_) throw IOError(file_.string(), 0, "", "cannot open for writing");
+    if (!os_) throw IOError(file_.string(), 0, "", "cannot open for writing: " + lastErrorCause());
     os_ << std::setprecision(std::max(precision, 12));
 }
 
+// The stream buffers rows: a failure shows when a full buffer goes to the file, and errno then holds
+// the cause of that write (ENOSPC, EFBIG, EIO).
 void FunctionObjectFile::writeRow(const std::string& row)
 {
     const std::string line = row + "\n";
+    errno = 0;
     os_.write(line.data(), static_cast<std::streamsize>(line.size()));
-    if (!os_) throw IOError(file_.string(), 0, "", "cannot write (disk full?)");
+    if (!os_) throw IOError(file_.string(), 0, "", "cannot write: " + lastErrorCause());
 }
 
 void FunctionObjectFile::flush()
 {
+    errno = 0;
     os_.flush();
-    if (!os_) throw IOError(file_.string(), 0, "", "cannot write (disk full?)");
+    if (!os_) throw IOError(file_.string(), 0, "", "cannot write: " + lastErrorCause());
 }
 
 } // namespace sph
