@@ -1475,7 +1475,16 @@ void writeDictionaryFile(const fs::path& file, const Dictionary& dict, const Foa
 
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
     const fs::path temporary = file.string() + ".tmp." + std::to_string(::getpid());
-    writeFileDurably(temporary, text.str());  // on the disk before the rename publishes it
+    try
+    {
+        writeFileDurably(temporary, text.str());  // on the disk before the rename publishes it
+    }
+    catch (const IOError&)
+    {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw;
+    }
     std::error_code ec;
     fs::rename(temporary, file, ec);
     if (ec)

@@ -31,7 +31,6 @@ void writeFileDurably(const fs::path& file, const std::string& content)
         {
             const std::string cause = written == 0 ? std::string("no byte written") : lastErrorCause();
             ::close(fd);
-            ::unlink(file.c_str());  // a partial file would only take the space a full disk lacks
             throw IOError(file.string(), 0, "", "cannot write: " + cause);
         }
         data += written;
@@ -42,7 +41,6 @@ void writeFileDurably(const fs::path& file, const std::string& content)
     {
         const std::string cause = lastErrorCause();
         ::close(fd);
-        ::unlink(file.c_str());
         throw IOError(file.string(), 0, "", "cannot flush to disk (fsync): " + cause);
     }
     errno = 0;

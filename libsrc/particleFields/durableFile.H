@@ -10,8 +10,8 @@ namespace sph
 {
 
 // Writes `content` to `file` and fsyncs it, so that it is on the disk before a rename publishes it.
-// A failure is an IOError naming the file and the cause (strerror: "No space left on device"), and
-// removes the partial file.
+// A failure is an IOError naming the file and the cause (strerror: "No space left on device"); the
+// caller, who chose the (temporary) name, removes what was written.
 void writeFileDurably(const std::filesystem::path& file, const std::string& content);
 
 // fsyncs a folder, so that the names created or renamed in it are on the disk (a machine crash right

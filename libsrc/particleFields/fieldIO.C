@@ -43,7 +43,16 @@ void writeFile(const fs::path& file, const std::string& className, const FieldWr
     body(os);
     os << "\n\n";
     writeFoamFileFooter(os);
-    writeFileDurably(tmp, os.str());
+    try
+    {
+        writeFileDurably(tmp, os.str());
+    }
+    catch (const IOError&)
+    {
+        std::error_code ignored;
+        fs::remove(tmp, ignored);  // a partial file would only take the space a full disk lacks
+        throw;
+    }
     errno = 0;
     if (::rename(tmp.c_str(), file.c_str()) != 0)
     {

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -260,6 +264,47 @@ TEST_F(FieldIOTest, WriteLeavesNoTemporaryFile)
     ParticleSet set;
     sph::readFieldFile(dir_ / "p", set);
     EXPECT_EQ(set.scalarField("p"), std::vector<double>{3.0});
+}
+
+// A write that cannot be done names the file and the cause (strerror), and leaves no partial file.
+TEST_F(FieldIOTest, WriteErrorsNameThePathAndTheCause)
+{
+    std::ofstream(dir_ / "notAFolder") << "a file\n";
+    try
+    {
+        sph::writeScalarField(dir_ / "notAFolder" / "p", {1.0}, binaryOptions());
+        FAIL() << "no error writing under a regular file";
+    }
+    catch (const IOError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find((dir_ / "notAFolder" / "p").string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
+    }
+
+    // A file larger than the process may write (RLIMIT_FSIZE, SIGXFSZ ignored) fails part-way, as on a
+    // full disk: EFBIG here, ENOSPC there.
+    rlimit saved{};
+    ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+    const auto savedHandler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = saved;
+    small.rlim_cur = 1000;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    std::string message;
+    try
+    {
+        sph::writeScalarField(dir_ / "big", std::vector<double>(1000, 1.0), binaryOptions());
+    }
+    catch (const IOError& e)
+    {
+        message = e.what();
+    }
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, savedHandler);
+    EXPECT_NE(message.find((dir_ / "big").string()), std::string::npos) << message;
+    EXPECT_NE(message.find("File too large"), std::string::npos) << message;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"notAFolder"}) << "a partial file was left";
 }
 
 // -- ascii: within the written precision
