@@ -556,8 +556,9 @@ TEST_F(EnergyBudgetTest, ProgramOptionsAndErrors)
     EXPECT_NE(r.err.find("FATAL IO ERROR"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find((case_ / "postProcessing/energy").string()), std::string::npos) << r.err;
 
-    // A malformed row: file and line.
-    const fs::path file = write("postProcessing/energy/0/energy.dat", model_.file(0, 2) + "0.03\t1\t2\n");
+    // A malformed row before the last (a short last row is a torn one, dropped): file and line.
+    const fs::path file =
+        write("postProcessing/energy/0/energy.dat", model_.file(0, 2) + "0.03\t1\t2\n" + model_.row(4 * h) + "\n");
     r = run("");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find(file.string() + " at line 5"), std::string::npos) << r.err;
