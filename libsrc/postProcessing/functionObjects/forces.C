@@ -38,6 +38,7 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const FunctionOb
     forceFile_ = std::make_unique<FunctionObjectFile>(dir / "force.dat", context.precision);
     momentFile_ = std::make_unique<FunctionObjectFile>(dir / "moment.dat", context.precision);
     std::ostringstream os;
+    os.precision(12);
     os << "# CofR  : (" << CofR_[0] << " " << CofR_[1] << " " << CofR_[2] << ")\n# patches :";
     for (int s : sides_) os << " " << names[static_cast<std::size_t>(s)];
     os << "\n# Time\ttotal_x\ttotal_y\ttotal_z\tpressure_x\tpressure_y\tpressure_z\tviscous_x\tviscous_y\tviscous_z";

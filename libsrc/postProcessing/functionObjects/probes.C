@@ -28,8 +28,9 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const FunctionOb
     for (const std::string& f : fields_)
     {
         files_.push_back(std::make_unique<FunctionObjectFile>(dir / f, context.precision));
+        // The locations as the user wrote them, not at the rows' precision (0.074, not 0.073999999999999996).
         std::ostringstream os;
-        os.precision(files_.back()->stream().precision());
+        os.precision(12);
         for (std::size_t k = 0; k < locations_.size(); ++k)
         {
             const vector& x = locations_[k];

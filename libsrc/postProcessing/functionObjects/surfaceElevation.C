@@ -17,7 +17,7 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
         failKeyword(dict, "minKernelSum", "expected a value in (0, 1)");
     file_ = std::make_unique<FunctionObjectFile>(outputDir() / "height", context.precision);
     std::ostringstream os;
-    os.precision(file_->stream().precision());
+    os.precision(12);  // the locations as the user wrote them
     for (std::size_t k = 0; k < locations_.size(); ++k)
         os << "# Gauge " << k << " (" << locations_[k][0] << " " << locations_[k][2] << ")\n";
     os << "#" << std::setw(14) << "Gauge";
