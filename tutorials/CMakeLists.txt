@@ -3,6 +3,7 @@
 set(sloshsph_tutorials
   hydrostaticTank
   slowdHeave
+  damBreak
 )
 
 # The tree holding etc/RunFunctions and platforms/bin, which the copied cases cannot find by path.
