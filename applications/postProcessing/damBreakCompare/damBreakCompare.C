@@ -363,17 +363,18 @@ FrontSeries frontPositions(const fs::path& caseDir, const sph::Tank& tank, doubl
 
 struct FrontComparison
 {
-    std::string name;
+    std::string name, title;  // title: for the plot
     int points = 0;
     double from = nan, to = nan, rms = nan, mean = nan;
     Series experiment;  // in the case's units
 };
 
 // rms and mean of sim - experiment at the experiment's points within the simulated stretch.
-FrontComparison compareFront(const std::string& name, const Series& raw, const Series& sim)
+FrontComparison compareFront(const std::string& name, const std::string& title, const Series& raw, const Series& sim)
 {
     FrontComparison c;
     c.name = name;
+    c.title = title;
     for (std::size_t i = 0; i < raw.t.size(); ++i)
     {
         // Columns a wide and 2a tall: H = 2a, so t sqrt(g/H) = T/2 and (x - a)/H = (Z - 1)/2.
@@ -400,7 +401,7 @@ FrontComparison compareFront(const std::string& name, const Series& raw, const S
 
 void writeGnuplotScript(const fs::path& dir, const std::vector<std::string>& titles, const std::vector<int>& dataColumns,
                         const std::vector<fs::path>& experimentFiles, const std::vector<FrontComparison>& fronts,
-                        double from, double to)
+                        double from, double to, double frontEnd)
 {
     std::ofstream gp(dir / "compare.gp");
     if (!gp) throw IOError((dir / "compare.gp").string(), 0, "", "cannot open for writing");
@@ -440,11 +441,13 @@ void writeGnuplotScript(const fs::path& dir, const std::vector<std::string>& tit
        << "set xlabel \"t (g/H)^{1/2}\"\n"
        << "set ylabel \"(x_{front} - L)/H\"\n"
        << "set key top left\n"
+       << "set xrange [0:" << 1.25 * frontEnd << "]\n"
+       << "set yrange [0:*]\n"
        << "plot \"frontSeries.csv\" using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"simulation\"";
     const char* points[] = {"7", "5", "9"};
     for (std::size_t k = 0; k < fronts.size(); ++k)
         gp << ", \\\n     \"front_" << fronts[k].name << ".csv\" using 1:2 with points pt " << points[k % 3]
-           << " ps 1.2 title \"" << fronts[k].name << "\"";
+           << " ps 1.2 title \"" << fronts[k].title << "\" noenhanced";
     gp << "\n";
 }
 
@@ -614,19 +617,24 @@ int damBreakCompare(int argc, char** argv)
     // -- the front
     const FrontSeries front = frontPositions(caseDir, tank, L, H, timeScale);
     std::vector<FrontComparison> fronts;
-    const std::pair<const char*, const char*> frontFiles[] = {{"MartinMoyce_a1.125in", "martin_moyce_1952_a1p125in.csv"},
-                                                              {"MartinMoyce_a2.25in", "martin_moyce_1952_a2p25in.csv"},
-                                                              {"KoshizukaOka", "koshizuka_oka_1996_front.csv"}};
+    struct FrontFile
+    {
+        const char *name, *title, *file;
+    };
+    const FrontFile frontFiles[] = {
+        {"MartinMoyce_a1.125in", "Martin & Moyce 1952, a = 1.125 in", "martin_moyce_1952_a1p125in.csv"},
+        {"MartinMoyce_a2.25in", "Martin & Moyce 1952, a = 2.25 in", "martin_moyce_1952_a2p25in.csv"},
+        {"KoshizukaOka", "Koshizuka & Oka 1996", "koshizuka_oka_1996_front.csv"}};
     std::cout << "Surge front (x - L)/H against t sqrt(g/H), " << front.xi.t.size() << " time folders until it reaches the wall";
     if (std::isfinite(front.wallArrival)) std::cout << " at t sqrt(g/H) = " << front.wallArrival;
     std::cout << ":\n";
     std::ofstream frontCsv(outDir / "front.csv");
     frontCsv << "experiment,points,tFrom,tTo,rmsDifference,meanDifference\n";
-    for (const auto& [name, fileName] : frontFiles)
+    for (const FrontFile& f : frontFiles)
     {
-        const fs::path file = dataDir / fileName;
+        const fs::path file = dataDir / f.file;
         if (!fs::exists(file)) { std::cerr << "Warning: no " << file.string() << ": front not compared with it\n"; continue; }
-        fronts.push_back(compareFront(name, readCsv(file), front.xi));
+        fronts.push_back(compareFront(f.name, f.title, readCsv(file), front.xi));
         const FrontComparison& c = fronts.back();
         std::cout << "    " << std::setw(22) << std::left << c.name << std::right << c.points << " points in ["
                   << formatNumber(c.from) << ", " << formatNumber(c.to) << "]: rms difference " << formatNumber(c.rms)
@@ -648,7 +656,8 @@ int damBreakCompare(int argc, char** argv)
     }
     if (!sensorsCsv || !summary || !frontCsv) throw IOError(outDir.string(), 0, "", "write failed");
 
-    writeGnuplotScript(outDir, titles, dataColumn, experimentFiles, fronts, from, to);
+    writeGnuplotScript(outDir, titles, dataColumn, experimentFiles, fronts, from, to,
+                       front.xi.empty() ? to : front.xi.t.back());
     const std::string prefix = "postProcessing/damBreakCompare/";
     std::cout << "\nWritten " << prefix << "summary.csv, sensors.csv, front.csv, pressure.csv, frontSeries.csv, compare.gp\n";
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
