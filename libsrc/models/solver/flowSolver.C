@@ -554,32 +554,31 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             std::array<double, nTerms> scales;
             forEachTerm(terms, [&](const auto& term, auto k) { scales[k] = term.active() ? term.scale(target) : 0.0; });
 
+            // One pass over the neighbours: each pair's geometry once, every active term's contribution.
             const Vec xi = s.x[i];
             for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
                 const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
                 const Vec xij = xi - xs_[j];
                 const double r2 = xij.squaredNorm();
-                const PairGeometry<D> pair{j, xij, r2, kernel_.F(std::sqrt(r2)) * xij, Vs_[j], j >= firstGhost, us_[j] - target.u};
+                const PairGeometry<D> pair{j, xij, r2, kernel_.F(std::sqrt(r2)) * xij, Vs_[j], j >= firstGhost};
+                forEachTerm(terms, [&](const auto& term, auto k) {
+                    if (term.active()) term.pair(sources, target, pair, sums[k]);
+                });
                 if (record && pair.ghost)
                 {
                     // The force on the wall is minus the ghost pair's force on the fluid particle.
                     Vec Fp = Vec::Zero(), Fv = Vec::Zero();
                     forEachTerm(terms, [&](const auto& term, auto k) {
-                        if (!term.active()) return;
-                        const Vec before = sums[k].duGhost;
-                        term.pair(sources, target, pair, sums[k]);
-                        if (term.wallForcePart() == WallForcePart::none) return;
-                        const Vec F = (-m_[i] * scales[k]) * (sums[k].duGhost - before);
+                        if (!term.active() || term.wallForcePart() == WallForcePart::none) return;
+                        TermSums<D> one;
+                        term.pair(sources, target, pair, one);
+                        const Vec F = (-m_[i] * scales[k]) * one.duGhost;
                         if (term.wallForcePart() == WallForcePart::pressure) Fp += F;
                         else Fv += F;
                     });
                     recordWallPair(i, j, Fp, Fv, tank, offset);
-                    continue;
                 }
-                forEachTerm(terms, [&](const auto& term, auto k) {
-                    if (term.active()) term.pair(sources, target, pair, sums[k]);
-                });
             }
 
             // Assemble, and book each term's power from its own sums: m u . du for its momentum part,

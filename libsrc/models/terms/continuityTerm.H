@@ -61,9 +61,10 @@ struct ContinuityDivergence
 {
     bool active() const { return true; }
     template<int D>
-    void pair(const PairSources<D>&, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
+    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
     {
-        sum.add(g.ghost, ContinuityTerm::divergence(t.rho, g.uji, g.gradW, g.Vj));
+        const Eigen::Matrix<double, D, 1> uji = s.u[g.j] - t.u;
+        sum.add(g.ghost, ContinuityTerm::divergence(t.rho, uji, g.gradW, g.Vj));
     }
     template<int D>
     double scale(const PairTarget<D>&) const { return 1; }

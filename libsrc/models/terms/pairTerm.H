@@ -74,7 +74,6 @@ struct PairGeometry
     Vec gradW;
     double Vj;
     bool ghost;
-    Vec uji;  // u_j - u_i
 };
 
 // A term's sums over the target's neighbours, split by the kind of pair.
