@@ -2,6 +2,8 @@
 // sphPostProcess recomputes them from the stored time folders and gets the run's own rows; and
 // startFrom startTime finds a folder by its value.
 #include "programRunner.H"
+#include "fieldIO.H"
+#include "timeFolders.H"
 
 #include <gtest/gtest.h>
 
@@ -129,6 +131,36 @@ TEST(SphFlow, StartFromStartTimeFindsTheFolderByValue)
               "startTime 2e-7;\n" + controlDict(4e-7, "startTime", "writeControl timeStep; writeInterval 1; maxDeltaT 2e-7;"));
     ASSERT_EQ(runLogged(bin + "/sphFlow -case " + dir.string(), dir / "log.restart"), 0) << readFile(dir / "log.restart");
     EXPECT_NE(readFile(dir / "log.restart").find("Starting from time 2e-07"), std::string::npos) << readFile(dir / "log.restart");
+    fs::remove_all(dir);
+}
+
+// A start folder's other particle sets and the fluid's extra fields were dropped by the first write;
+// they are carried: the sets unchanged, the fields with their particles.
+TEST(SphFlow, OtherParticleSetsAndExtraFluidFieldsAreCarried)
+{
+    const fs::path dir = makeCase("carried");
+    sph::ParticleSet fluid = sph::readParticleSet(dir / "0/fluid");
+    std::vector<double> dye(fluid.size());
+    for (std::size_t i = 0; i < dye.size(); ++i) dye[i] = static_cast<double>(i % 7);
+    sph::FieldWriteOptions binary;
+    binary.format = sph::WriteFormat::binary;
+    sph::writeScalarField(dir / "0/fluid/dye", dye, binary);
+    sph::ParticleSet marks("marks");
+    marks.positions() = {sph::vector(0.01, 0.07, 0), sph::vector(0.05, 0.07, 0)};
+    marks.labelField("id") = {1, 2};
+    fs::create_directories(dir / "0/marks");
+    sph::writeParticleSet(dir / "0/marks", marks, binary);
+    ASSERT_EQ(runLogged(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0) << readFile(dir / "log.sphFlow");
+    const std::string log = readFile(dir / "log.sphFlow");
+    EXPECT_NE(log.find("Particle set marks (2 particles)"), std::string::npos) << log;
+    EXPECT_NE(log.find("not computed: dye"), std::string::npos) << log;
+    const sph::ParticleSet marksAfter = sph::readParticleSet(dir / "0.01/marks");
+    EXPECT_EQ(marksAfter.positions(), marks.positions());
+    EXPECT_EQ(marksAfter.labelField("id"), marks.labelField("id"));
+    const sph::ParticleSet fluidAfter = sph::readParticleSet(dir / "0.01/fluid");
+    ASSERT_TRUE(fluidAfter.hasScalar("dye"));
+    EXPECT_EQ(fluidAfter.scalarField("dye"), dye);
+    EXPECT_NE(fluidAfter.positions(), fluid.positions());  // the fluid itself moved
     fs::remove_all(dir);
 }
 

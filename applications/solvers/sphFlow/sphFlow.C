@@ -52,6 +52,8 @@ struct StartPoint
     std::string name;
     long index = 0;
     ParticleSet fluid;
+    // Sets no model acts on yet (every set but fluid), written back unchanged into every time folder.
+    std::vector<ParticleSet> carriedSets;
     ChannelArray works{};
     EnergyState E0;
     bool hasEnergyReference = false;
@@ -107,7 +109,10 @@ StartPoint readStart(const fs::path& caseDir, const ControlDict& control, const 
     const auto sets = readTimeFolder(caseDir, chosen.name);
     bool found = false;
     for (const auto& set : sets)
+    {
         if (set.name() == "fluid") { s.fluid = set; found = true; }
+        else s.carriedSets.push_back(set);
+    }
     if (!found) throw IOError((caseDir / chosen.name).string(), 0, "", "no particle set 'fluid' in the start time folder");
     for (const char* f : {"U", "rho", "m"})
         if (!s.fluid.hasScalar(f) && !s.fluid.hasVector(f))
@@ -172,6 +177,7 @@ public:
                   << ", nu = " << settings.transport.nu << ", c0 = " << settings.transport.c0 << "\n"
                   << "Frame " << (settings.motion.frame == Frame::tank ? "tank" : "inertial") << "\n"
                   << "Terms:\n" << settings.schemes.summary()
+                  << carriedSummary()
                   << "Starting from time " << start_.name << " (step " << start_.index << ")\n\n";
 
         createFunctionObjects();
@@ -326,6 +332,21 @@ private:
 
     enum class PurgeOld { yes, no };
 
+    // What the run keeps without computing it: other particle sets and the fluid's extra fields.
+    std::string carriedSummary() const
+    {
+        std::ostringstream os;
+        for (const auto& set : start_.carriedSets)
+            os << "Particle set " << set.name() << " (" << set.size() << " particles): no model acts on it; written unchanged\n";
+        const std::set<std::string> computed{"positions", "U", "rho", "p", "m", "id"};
+        std::string extra;
+        for (const auto& [n, f] : start_.fluid.scalarFields()) if (!computed.count(n)) extra += " " + n;
+        for (const auto& [n, f] : start_.fluid.vectorFields()) if (!computed.count(n)) extra += " " + n;
+        for (const auto& [n, f] : start_.fluid.labelFields()) if (!computed.count(n)) extra += " " + n;
+        if (!extra.empty()) os << "Fluid fields carried with their particles, not computed:" << extra << "\n";
+        return os.str();
+    }
+
     TimeStepControls timeStepControls() const
     {
         return TimeStepControls{control_.maxCFL, control_.maxViscousNumber, control_.maxDiffusionNumber, control_.maxForceNumber};
@@ -362,7 +383,17 @@ private:
 
     void writeTime(double t, const std::string& name, long index, double dt, PurgeOld purge)
     {
-        const ParticleSet fluid = solver_->toParticleSet("fluid");
+        ParticleSet fluid = solver_->toParticleSet("fluid");
+        // The fluid's own fields that no model computes (a marker, a user's tag) move with their particles:
+        // the solver keeps the particles' order.
+        for (const auto& [n, f] : start_.fluid.scalarFields())
+            if (!fluid.hasScalar(n)) fluid.scalarField(n) = f;
+        for (const auto& [n, f] : start_.fluid.vectorFields())
+            if (!fluid.hasVector(n)) fluid.vectorField(n) = f;
+        for (const auto& [n, f] : start_.fluid.labelFields())
+            if (!fluid.hasLabel(n)) fluid.labelField(n) = f;
+        std::vector<const ParticleSet*> sets{&fluid};
+        for (const auto& set : start_.carriedSets) sets.push_back(&set);
         Dictionary u;
         u.set("value", t);
         u.set("name", "\"" + name + "\"");
@@ -377,7 +408,7 @@ private:
             e.set("EP0", energy_->reference().EP);
             e.set("EC0", energy_->reference().EC);
         }
-        writeTimeFolder(caseDir_, name, {&fluid}, u, control_.writeOptions);
+        writeTimeFolder(caseDir_, name, sets, u, control_.writeOptions);
         if (purge == PurgeOld::yes) purgeTimeFolders(caseDir_, control_.purgeWrite);
         functionObjects_.flush();
         const auto d = solver_->diagnostics();
