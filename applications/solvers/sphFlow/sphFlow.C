@@ -271,7 +271,8 @@ public:
                 if (stable < control_.minDeltaTFraction * firstDt)
                 {
                     std::ostringstream os;
-                    os << "the stable time step collapsed to " << stable << ", below " << control_.minDeltaTFraction
+                    os << "the stable time step collapsed to " << stable << " (the "
+                       << FlowSolver<D>::limitName(solver_->lastBindingLimit()) << " limit)" << ", below " << control_.minDeltaTFraction
                        << " of the first step " << firstDt;
                     t += dt;
                     ++index;
@@ -299,7 +300,9 @@ public:
                     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
                     const double done = (t - tStart) / std::max(control_.endTime - tStart, 1e-300);
                     std::cout << "Time = " << std::setprecision(8) << t << "  step " << index << "  deltaT = "
-                              << std::setprecision(4) << dt << "  particles " << solver_->size() << "  clock "
+                              << std::setprecision(4) << dt << " ("
+                              << FlowSolver<D>::limitName(solver_->lastBindingLimit()) << " limit "
+                              << solver_->lastStableDeltaT() << ")  particles " << solver_->size() << "  clock "
                               << std::setprecision(4) << elapsed << " s  left ~ "
                               << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
                 }

@@ -706,14 +706,32 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
 }
 
 template<int D>
-double FlowSolver<D>::stableDeltaT(const StageInfo& info) const
+const char* FlowSolver<D>::limitName(TimeStepLimit l)
+{
+    switch (l)
+    {
+    case TimeStepLimit::acoustic: return "acoustic";
+    case TimeStepLimit::viscous: return "viscous";
+    case TimeStepLimit::diffusion: return "densityDiffusion";
+    case TimeStepLimit::force: return "force";
+    }
+    return "?";
+}
+
+template<int D>
+double FlowSolver<D>::stableDeltaT(const StageInfo& info, TimeStepLimit* binding) const
 {
     const auto& c = settings_.timeStep;
     double dt = c.maxCFL * h_ / settings_.transport.c0;
+    TimeStepLimit holds = TimeStepLimit::acoustic;
+    auto limit = [&](double bound, TimeStepLimit which) {
+        if (bound < dt) { dt = bound; holds = which; }
+    };
     const double nu = settings_.schemes.viscosity.nuEff + info.maxNuT;
-    if (nu > 0) dt = std::min(dt, c.maxViscousNumber * h_ * h_ / nu);
-    if (info.maxNuDelta > 0) dt = std::min(dt, c.maxDiffusionNumber * h_ * h_ / info.maxNuDelta);
-    if (info.maxAcceleration > 0) dt = std::min(dt, c.maxForceNumber * std::sqrt(h_ / info.maxAcceleration));
+    if (nu > 0) limit(c.maxViscousNumber * h_ * h_ / nu, TimeStepLimit::viscous);
+    if (info.maxNuDelta > 0) limit(c.maxDiffusionNumber * h_ * h_ / info.maxNuDelta, TimeStepLimit::diffusion);
+    if (info.maxAcceleration > 0) limit(c.maxForceNumber * std::sqrt(h_ / info.maxAcceleration), TimeStepLimit::force);
+    if (binding) *binding = holds;
     return dt;
 }
 
@@ -822,7 +840,7 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
     } insideStep(insideStep_);
     // A limit within a millionth of dtMax takes dtMax itself, so write and end times are hit exactly
     // instead of leaving a sliver of a step.
-    const double stable = stableDeltaT(info[0]);
+    const double stable = stableDeltaT(info[0], &lastBindingLimit_);
     lastStableDeltaT_ = stable;
     const double dt = stable * (1 + 1e-6) >= dtMax ? dtMax : stable;
 

@@ -96,8 +96,11 @@ public:
     // The right-hand side at time t (public for tests).
     void evaluate(const State& s, double t, Derivative& out, StageInfo& info);
 
-    // The time-step limit from a stage's information (acoustic, viscous, body-force).
-    double stableDeltaT(const StageInfo& info) const;
+    // The time-step limit from a stage's information: the smallest of the acoustic, viscous, density
+    // diffusion and body-force limits; `binding`, when given, names the one that holds.
+    enum class TimeStepLimit { acoustic, viscous, diffusion, force };
+    static const char* limitName(TimeStepLimit l);
+    double stableDeltaT(const StageInfo& info, TimeStepLimit* binding = nullptr) const;
 
     // One RK4 step from time t, with dt = min(stable limit, dtMax) (dtMax when the limit exceeds it by
     // less than a millionth); returns the dt taken. Throws
@@ -133,6 +136,8 @@ public:
     Vec wallViscousForce(std::size_t i, int side) const { return wallForce_[wallSlot(i, side, 1)]; }
     // The stability limit of the last step (before clipping to write or end times).
     double lastStableDeltaT() const { return lastStableDeltaT_; }
+    // Which limit set it (the log says so: a step held far below the acoustic one has a reason).
+    TimeStepLimit lastBindingLimit() const { return lastBindingLimit_; }
 
     // Current fields as a particle set: positions, U, rho, p, m, id.
     ParticleSet toParticleSet(const std::string& name = "fluid") const;
@@ -178,6 +183,7 @@ private:
     ChannelArray works_{};
     ChannelArray lastPowers_{};
     double lastStableDeltaT_ = 0;
+    TimeStepLimit lastBindingLimit_ = TimeStepLimit::acoustic;
     bool recordWallForces_ = false;
     bool insideStep_ = false;  // stages 2 to 4 of a step record no wall forces
     std::vector<Vec> wallForce_;  // [(i * 2D + side) * 2 + part], part 0 pressure, 1 viscous
