@@ -301,6 +301,7 @@ public:
                     const double done = (t - tStart) / std::max(control_.endTime - tStart, 1e-300);
                     std::cout << "Time = " << std::setprecision(8) << t << "  step " << index << "  deltaT = "
                               << std::setprecision(4) << dt << " ("
+                              << (dt < solver_->lastStableDeltaT() * (1 - 1e-6) ? "maxDeltaT, write or end time; " : "")
                               << FlowSolver<D>::limitName(solver_->lastBindingLimit()) << " limit "
                               << solver_->lastStableDeltaT() << ")  particles " << solver_->size() << "  clock "
                               << std::setprecision(4) << elapsed << " s  left ~ "
