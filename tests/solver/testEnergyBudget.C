@@ -28,7 +28,7 @@ EnergyState energyOf(const FlowSolver<2>& s)
 double dissipated(const ChannelArray& w)
 {
     double d = 0;
-    for (int c = 1; c < nChannels; ++c) d += w[c];
+    for (int c = 1; c < channelCount(); ++c) d += w[c];
     return d;
 }
 
@@ -176,7 +176,7 @@ FrameRun runTankMotion(Frame frame, const TankMotion& motion, const std::string&
     while (t < endTime - 1e-12)
     {
         t += solver.step(t, endTime - t);
-        for (int c = 0; c < nChannels; ++c)
+        for (int c = 0; c < channelCount(); ++c)
         {
             maxP[c] = std::max(maxP[c], solver.lastPowers()[c]);
             minP[c] = std::min(minP[c], solver.lastPowers()[c]);
@@ -187,7 +187,7 @@ FrameRun runTankMotion(Frame frame, const TankMotion& motion, const std::string&
                EnergyFunctionObject::residual(E, E0, solver.works()), solver.works(), maxP, minP};
     std::cout << (frame == Frame::tank ? "tank frame:     " : "inertial frame: ") << "dissipated " << r.dissipated
               << ", Wext " << r.Wext << ", EM " << r.EM << ", residual " << r.residual << "; works";
-    for (int c = 0; c < nChannels; ++c) std::cout << " " << channelNames()[c] << " " << r.works[c];
+    for (int c = 0; c < channelCount(); ++c) std::cout << " " << channelNames()[c] << " " << r.works[c];
     std::cout << "\n";
     return r;
 }
@@ -247,7 +247,7 @@ TEST(EnergyBudget, DeltaAleSphFrameDifferenceThroughAnImpact)
     const FrameRun inertial = runTankMotion(Frame::inertial, heave, schemes, 0.0025, 0.1, 0.2, 0.03, 40, 0.045, 0.03, 0.5);
     const double difference = inertial.dissipated - tank.dissipated;
     std::cout << "deltaALESPH slab: dissipated, inertial - tank = " << difference << " J/m of " << tank.dissipated << "; by channel:";
-    for (int c = 1; c < nChannels; ++c) std::cout << " " << channelNames()[c] << " " << inertial.works[c] - tank.works[c];
+    for (int c = 1; c < channelCount(); ++c) std::cout << " " << channelNames()[c] << " " << inertial.works[c] - tank.works[c];
     std::cout << "\n";
     // Measured: the frames differ by 0.85 J/m (of 1.63 J/m dissipated in the tank frame), 97 % of it
     // in the tensile-control channel; the ALE (shifting) channel agrees to 0.3 %. The ALE term's

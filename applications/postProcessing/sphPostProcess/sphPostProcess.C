@@ -46,7 +46,7 @@ StoredTime readStoredTime(const fs::path& caseDir, const TimeDir& time)
     if (u.found("energy"))
     {
         const Dictionary& e = u.subDict("energy");
-        for (int c = 0; c < nChannels; ++c) st.works[c] = e.getScalar(channelNames()[c]);
+        for (int c = 0; c < channelCount(); ++c) st.works[c] = e.getScalar(channelNames()[c]);
         st.E0 = EnergyState{e.getScalar("EK0"), e.getScalar("EP0"), e.getScalar("EC0")};
         st.hasWorks = true;
     }

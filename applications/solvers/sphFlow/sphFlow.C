@@ -135,7 +135,7 @@ StartPoint readStart(const fs::path& caseDir, const ControlDict& control, const 
         if (u.found("energy"))
         {
             const Dictionary& e = u.subDict("energy");
-            for (int c = 0; c < nChannels; ++c) s.works[c] = e.getScalar(channelNames()[c]);
+            for (int c = 0; c < channelCount(); ++c) s.works[c] = e.getScalar(channelNames()[c]);
             s.E0.EK = e.getScalar("EK0");
             s.E0.EP = e.getScalar("EP0");
             s.E0.EC = e.getScalar("EC0");
@@ -407,7 +407,7 @@ private:
         if (energy_)
         {
             Dictionary& e = u.setDict("energy");
-            for (int c = 0; c < nChannels; ++c) e.set(channelNames()[c], solver_->works()[c]);
+            for (int c = 0; c < channelCount(); ++c) e.set(channelNames()[c], solver_->works()[c]);
             e.set("EK0", energy_->reference().EK);
             e.set("EP0", energy_->reference().EP);
             e.set("EC0", energy_->reference().EC);

@@ -8,8 +8,10 @@
 // exactly 0 because nothing was computed.
 #pragma once
 
-#include <array>
+#include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sph
 {
@@ -27,17 +29,60 @@ enum class Channel : int
     count
 };
 
-constexpr int nChannels = static_cast<int>(Channel::count);
-using ChannelArray = std::array<double, nChannels>;
+constexpr int builtInChannels = static_cast<int>(Channel::count);
 
-inline const std::array<std::string, nChannels>& channelNames()
+// The channels of this program: the built-in ones, then those that run-time terms registered (each a
+// numerical or a physical dissipation channel of its own). Registration happens at static
+// initialisation, before any ChannelArray exists (registerChannel refuses later calls).
+struct ChannelRegistry
 {
-    static const std::array<std::string, nChannels> names{"Wext", "WV", "WVturb", "WN_diffusion", "WN_shifting",
-                                                          "WN_tensile", "WN_artificial", "WN_wall"};
-    return names;
+    std::vector<std::string> names{"Wext", "WV", "WVturb", "WN_diffusion", "WN_shifting", "WN_tensile", "WN_artificial",
+                                   "WN_wall"};
+    std::vector<bool> numerical{false, false, false, true, true, true, true, true};
+    bool frozen = false;  // set when the first ChannelArray is made
+
+    static ChannelRegistry& instance()
+    {
+        static ChannelRegistry r;
+        return r;
+    }
+};
+
+// Adds a channel named `name` ("WN_<term>" for a numerical one, "WV<term>" for a physical one) and
+// returns its index; the same name twice returns the same index.
+inline int registerChannel(const std::string& name, bool numerical)
+{
+    ChannelRegistry& r = ChannelRegistry::instance();
+    for (std::size_t c = 0; c < r.names.size(); ++c)
+        if (r.names[c] == name) return static_cast<int>(c);
+    if (r.frozen) throw std::logic_error("channel " + name + " registered after the first ChannelArray was made");
+    r.names.push_back(name);
+    r.numerical.push_back(numerical);
+    return static_cast<int>(r.names.size() - 1);
 }
 
-inline bool isNumerical(int c) { return c >= static_cast<int>(Channel::densityDiffusion); }
+inline int channelCount() { return static_cast<int>(ChannelRegistry::instance().names.size()); }
+inline const std::vector<std::string>& channelNames() { return ChannelRegistry::instance().names; }
+inline bool isNumerical(int c) { return ChannelRegistry::instance().numerical[static_cast<std::size_t>(c)]; }
+
+// One value per channel (works or powers), zero at construction.
+class ChannelArray
+{
+public:
+    ChannelArray() : v_(static_cast<std::size_t>(channelCount()), 0.0) { ChannelRegistry::instance().frozen = true; }
+    double& operator[](int c) { return v_[static_cast<std::size_t>(c)]; }
+    double operator[](int c) const { return v_[static_cast<std::size_t>(c)]; }
+    std::size_t size() const { return v_.size(); }
+    auto begin() { return v_.begin(); }
+    auto end() { return v_.end(); }
+    auto begin() const { return v_.begin(); }
+    auto end() const { return v_.end(); }
+    void fill(double x) { std::fill(v_.begin(), v_.end(), x); }
+    bool operator==(const ChannelArray& o) const { return v_ == o.v_; }
+
+private:
+    std::vector<double> v_;
+};
 
 // The mechanical and compressible energies of a state: kinetic, potential (gravity), compressible.
 struct EnergyState

@@ -105,6 +105,13 @@ FlowSolver<D>::FlowSolver(const FlowSettings& settings, const ParticleSet& fluid
         state_.u[i] = toDim<Vec>(U[i]);
     }
     settings_.schemes.particleShifting.WdxInverse = 1.0 / kernel_.W(settings.tank.dx);
+    const PairTermContext context{D, h_, settings.tank.dx, settings.transport.rho0, settings.transport.nu, settings.transport.c0};
+    for (const auto& [name, dict] : settings.schemes.runtimeTerms)
+    {
+        const PairTermType& type = pairTermTypes().at(dict.getWord("type"));
+        if constexpr (D == 2) runtimeTerms_.push_back(type.make2(dict, context, type.channel));
+        else runtimeTerms_.push_back(type.make3(dict, context, type.channel));
+    }
     for (auto& k : k_)
     {
         k.dx.resize(N);
@@ -531,10 +538,13 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     {
         ChannelArray power{};
         std::array<Vec, nTerms> wallForce;
+        std::vector<Vec> runtimeWallForce;  // the run-time terms'
         double maxAcc = 0, maxNuT = 0, maxNuD = 0;
         ChunkSums() { wallForce.fill(Vec::Zero()); }
     };
+    const std::size_t R = runtimeTerms_.size();
     std::vector<ChunkSums> chunks(nChunks);
+    for (auto& cs : chunks) cs.runtimeWallForce.assign(R, Vec::Zero());
     const bool record = recordWallForces_ && !insideStep_;
     if (record) wallForce_.assign(N * 2 * D * 2, Vec::Zero());
     const Tank& tank = settings_.tank;
@@ -545,14 +555,26 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     {
         ChunkSums& cs = chunks[c];
         const std::size_t iEnd = std::min(N, (c + 1) * chunkSize);
+        thread_local std::vector<TermSums<D>> runtimeSums;
+        thread_local std::vector<double> runtimeScales;
         for (std::size_t i = c * chunkSize; i < iEnd; ++i)
         {
             const double rhoi = s.rho[i];
             const PairTarget<D> target{i, s.u[i], du_[i], gradRho_[i], rhoi, p_[i], nuT_[i], nuD_[i], 1.0 / rhoi,
                                        rho0 / rhoi * K, fsOn && flag_[i] != SurfaceFlag::interior};
             std::array<TermSums<D>, nTerms> sums;
-            std::array<double, nTerms> scales;
-            forEachTerm(terms, [&](const auto& term, auto k) { scales[k] = term.active() ? term.scale(target) : 0.0; });
+            std::array<double, nTerms> scales{};
+            runtimeSums.assign(R, TermSums<D>{});
+            runtimeScales.assign(R, 0.0);
+            // Every active term, built-in (the tuple, resolved at compile time) or run-time (one virtual
+            // call): f(term, its sums, its scale, its force on the walls).
+            auto forAllTerms = [&](auto&& f) {
+                forEachTerm(terms, [&](const auto& term, auto k) {
+                    if (term.active()) f(term, sums[k], scales[k], cs.wallForce[k]);
+                });
+                for (std::size_t r = 0; r < R; ++r) f(*runtimeTerms_[r], runtimeSums[r], runtimeScales[r], cs.runtimeWallForce[r]);
+            };
+            forAllTerms([&](const auto& term, TermSums<D>&, double& scale, Vec&) { scale = term.scale(target); });
 
             // One pass over the neighbours: each pair's geometry once, every active term's contribution.
             const Vec xi = s.x[i];
@@ -562,18 +584,16 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
                 const Vec xij = xi - xs_[j];
                 const double r2 = xij.squaredNorm();
                 const PairGeometry<D> pair{j, xij, r2, kernel_.F(std::sqrt(r2)) * xij, Vs_[j], j >= firstGhost};
-                forEachTerm(terms, [&](const auto& term, auto k) {
-                    if (term.active()) term.pair(sources, target, pair, sums[k]);
-                });
+                forAllTerms([&](const auto& term, TermSums<D>& sum, double&, Vec&) { term.pair(sources, target, pair, sum); });
                 if (record && pair.ghost)
                 {
                     // The force on the wall is minus the ghost pair's force on the fluid particle.
                     Vec Fp = Vec::Zero(), Fv = Vec::Zero();
-                    forEachTerm(terms, [&](const auto& term, auto k) {
-                        if (!term.active() || term.wallForcePart() == WallForcePart::none) return;
+                    forAllTerms([&](const auto& term, TermSums<D>&, double& scale, Vec&) {
+                        if (term.wallForcePart() == WallForcePart::none) return;
                         TermSums<D> one;
                         term.pair(sources, target, pair, one);
-                        const Vec F = (-m_[i] * scales[k]) * one.duGhost;
+                        const Vec F = (-m_[i] * scale) * one.duGhost;
                         if (term.wallForcePart() == WallForcePart::pressure) Fp += F;
                         else Fv += F;
                     });
@@ -588,14 +608,13 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             auto& P = cs.power;
             Vec acc = Vec::Zero();
             double drho = 0;
-            forEachTerm(terms, [&](const auto& term, auto k) {
-                if (!term.active()) return;
-                const Vec du = scales[k] * sums[k].du, duGhost = scales[k] * sums[k].duGhost;
+            forAllTerms([&](const auto& term, TermSums<D>& sum, double& scale, Vec& wallForce) {
+                const Vec du = scale * sum.du, duGhost = scale * sum.duGhost;
                 acc += du + duGhost;
-                drho += sums[k].drho + sums[k].drhoGhost;
-                if (term.channel() != conservative) P[term.channel()] += mi * target.u.dot(du) + e * sums[k].drho;
-                if (term.ghostChannel() != conservative) P[term.ghostChannel()] += mi * target.u.dot(duGhost) + e * sums[k].drhoGhost;
-                if (term.wallForcePart() != WallForcePart::none) cs.wallForce[k] += mi * duGhost;
+                drho += sum.drho + sum.drhoGhost;
+                if (term.channel() != conservative) P[term.channel()] += mi * target.u.dot(du) + e * sum.drho;
+                if (term.ghostChannel() != conservative) P[term.ghostChannel()] += mi * target.u.dot(duGhost) + e * sum.drhoGhost;
+                if (term.wallForcePart() != WallForcePart::none) wallForce += mi * duGhost;
             });
             acc += f;
             out.du[i] = acc;
@@ -613,10 +632,12 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     info = StageInfo{};
     std::array<Vec, nTerms> wallForce;
     wallForce.fill(Vec::Zero());
+    std::vector<Vec> runtimeWallForce(R, Vec::Zero());
     for (const auto& cs : chunks)
     {
-        for (int k = 0; k < nChannels; ++k) info.power[k] += cs.power[k];
+        for (int k = 0; k < channelCount(); ++k) info.power[k] += cs.power[k];
         for (std::size_t k = 0; k < nTerms; ++k) wallForce[k] += cs.wallForce[k];
+        for (std::size_t r = 0; r < R; ++r) runtimeWallForce[r] += cs.runtimeWallForce[r];
         info.maxAcceleration = std::max(info.maxAcceleration, cs.maxAcc);
         info.maxNuT = std::max(info.maxNuT, cs.maxNuT);
         info.maxNuDelta = std::max(info.maxNuDelta, cs.maxNuD);
@@ -631,6 +652,14 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             info.power[int(Channel::external)] += work;
             info.power[term.ghostChannel()] -= work;
         });
+        for (std::size_t r = 0; r < R; ++r)
+        {
+            const auto& term = *runtimeTerms_[r];
+            if (term.wallForcePart() == WallForcePart::none) continue;
+            const double work = runtimeWallForce[r].dot(Uw);
+            info.power[int(Channel::external)] += work;
+            info.power[term.ghostChannel()] -= work;
+        }
     }
 }
 
@@ -880,9 +909,9 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
     const ChannelArray reflectionWork = reflectAtWalls(next, t + dt);
     checkState(next, t + dt);
     state_ = std::move(next);
-    for (int c = 0; c < nChannels; ++c) works_[c] += reflectionWork[c];
+    for (int c = 0; c < channelCount(); ++c) works_[c] += reflectionWork[c];
     // The works with the same weights as the state (physics.md 3.5).
-    for (int c = 0; c < nChannels; ++c)
+    for (int c = 0; c < channelCount(); ++c)
     {
         works_[c] += w1 * (info[0].power[c] + info[3].power[c]) + w2 * (info[1].power[c] + info[2].power[c]);
     }

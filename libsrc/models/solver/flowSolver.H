@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -186,6 +187,7 @@ private:
     TimeStepLimit lastBindingLimit_ = TimeStepLimit::acoustic;
     bool recordWallForces_ = false;
     bool insideStep_ = false;  // stages 2 to 4 of a step record no wall forces
+    std::vector<std::shared_ptr<const RuntimePairTerm<D>>> runtimeTerms_;  // sphSchemes' run-time terms
     std::vector<Vec> wallForce_;  // [(i * 2D + side) * 2 + part], part 0 pressure, 1 viscous
     static std::size_t wallSlot(std::size_t i, int side, int part) { return (i * 2 * D + static_cast<std::size_t>(side)) * 2 + part; }
 

@@ -1,5 +1,6 @@
 #include "sphSchemes.H"
 
+#include <algorithm>
 #include <sstream>
 
 namespace sph
@@ -34,6 +35,29 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
     s.walls.type = walls.getWordFrom("type", {"freeSlip", "noSlip"}) == "freeSlip" ? WallCondition::Type::freeSlip
                                                                                   : WallCondition::Type::noSlip;
     d.found("scheme");  // the preset's name, informative
+    // Any other sub-dictionary whose type is a registered run-time term is one more term; built here once
+    // to check its keywords (the solver builds it again for its dimension).
+    static const std::vector<std::string> builtIn{"kernel", "hByDx", "lengthScale", "scheme", "continuity",
+                                                  "pressureGradient", "viscosity", "turbulence", "densityDiffusion",
+                                                  "particleShifting", "freeSurface", "walls"};
+    for (const Dictionary::Entry& e : d.entries())
+    {
+        if (!e.isDict() || std::find(builtIn.begin(), builtIn.end(), e.keyword) != builtIn.end()) continue;
+        // Read the type without marking anything known: a sub-dictionary that is not a registered term
+        // stays an unknown keyword, reported with the nearest built-in one ("viscocity": "viscosity"?).
+        std::string type;
+        for (const Dictionary::Entry& te : e.dict->entries())
+            if (te.keyword == "type" && te.value.size() == 1) type = te.value[0].text;
+        if (!pairTermTypes().count(type)) continue;
+        const std::string key = e.keyword;
+        const Dictionary& sub = d.subDict(key);
+        sub.getWord("type");
+        const PairTermType& t = pairTermTypes().at(type);
+        const PairTermContext context{dimension, s.h, dx, 0.0, nu, c0};
+        t.make2(sub, context, t.channel);
+        sub.checkUnknownKeywords();
+        s.runtimeTerms.emplace_back(key, sub);
+    }
     d.checkUnknownKeywords();
 
     // Combinations that have no meaning.
@@ -84,6 +108,12 @@ std::string SphSchemes::summary() const
        << (particleShifting.enabled() ? "deltaPlus, Uref = " + std::to_string(particleShifting.Uref) : std::string("none")) << "\n"
        << "    freeSurface       " << (freeSurface.enabled() ? "marrone" : "none") << "\n"
        << "    walls             " << (walls.type == WallCondition::Type::freeSlip ? "freeSlip" : "noSlip") << " mirror ghosts\n";
+    for (const auto& [name, dict] : runtimeTerms)
+    {
+        const std::string type = dict.getWord("type");
+        os << "    " << name << std::string(name.size() < 18 ? 18 - name.size() : 1, ' ') << type << " (run-time term, channel "
+           << channelNames()[static_cast<std::size_t>(pairTermTypes().at(type).channel)] << ")\n";
+    }
     return os.str();
 }
 

@@ -19,11 +19,14 @@
 #include "kernel.H"
 #include "particleShiftingTerm.H"
 #include "pressureGradientTerm.H"
+#include "runtimePairTerm.H"
 #include "turbulenceTerm.H"
 #include "viscosityTerm.H"
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sph
 {
@@ -48,6 +51,8 @@ struct SphSchemes
     ParticleShiftingTerm particleShifting;
     FreeSurfaceDetection freeSurface;
     WallCondition walls;
+    // Terms chosen at run time (runtimePairTerm.H): sub-dictionaries whose type is a registered pair term.
+    std::vector<std::pair<std::string, Dictionary>> runtimeTerms;
 
     // What the right-hand side must compute besides the force loop.
     bool needsRenormalisation() const

@@ -668,7 +668,7 @@ void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const Impa
     std::vector<std::string> powers{"PV", "PVturb", "PN"};
     // The parts of P_N that are not identically 0: a switched-off term leaves its channel at exactly 0.
     std::vector<std::string> parts;
-    for (int c = 0; c < nChannels; ++c)
+    for (int c = 0; c < channelCount(); ++c)
     {
         if (!isNumerical(c)) continue;
         const std::string p = powerOf(channelNames()[static_cast<std::size_t>(c)]);

@@ -22,7 +22,7 @@ EnergyFunctionObject::EnergyFunctionObject(const std::string& name, const Dictio
 double EnergyFunctionObject::residual(const EnergyState& E, const EnergyState& E0, const ChannelArray& works)
 {
     double dissipated = 0;
-    for (int c = 1; c < nChannels; ++c) dissipated += works[c];
+    for (int c = 1; c < channelCount(); ++c) dissipated += works[c];
     return (E.EK + E.EP + E.EC) - (E0.EK + E0.EP + E0.EC) - works[int(Channel::external)] - dissipated;
 }
 
@@ -33,7 +33,7 @@ void EnergyFunctionObject::write(const FlowView& view)
     const ChannelArray& works = view.works();
     const ChannelArray& powers = view.powers();
     double WN = 0, PN = 0;
-    for (int c = 0; c < nChannels; ++c)
+    for (int c = 0; c < channelCount(); ++c)
         if (isNumerical(c)) { WN += works[c]; PN += powers[c]; }
     std::ostringstream os;
     os.precision(file_.stream().precision());

@@ -1,0 +1,149 @@
+// A term added in one file, registered with one line: it is selected by sphSchemes, listed in the
+// summary, computed in the pair loop, and its power is booked in a channel of its own that the budget
+// (energy.dat, the residual) carries, without any other file knowing of it.
+#include "solverTestCases.H"
+
+#include "energyFunctionObject.H"
+#include "functionObjectList.H"
+#include "runtimePairTerm.H"
+#include "solverFlowView.H"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace
+{
+
+using namespace sph;
+using sph::testing::boxTank;
+using sph::testing::latticeFluid;
+using sph::testing::makeSettings;
+using sph::testing::presetText;
+
+// A toy pair damping, du_i = k sum_j (u_j - u_i) w_ij V_j with w_ij = -gradW_ij . x_ij >= 0 (a kernel-
+// shaped weight): it pulls neighbours' velocities together, so its power is never positive.
+template<int D>
+class ToyDrag : public RuntimePairTerm<D>
+{
+public:
+    ToyDrag(const Dictionary& dict, const PairTermContext&, int channel) : k_(dict.getScalar("k")), channel_(channel)
+    {
+        if (!(k_ >= 0)) throw IOError(dict.file(), dict.entry("k").line, "k", "expected k >= 0");
+    }
+    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const override
+    {
+        const double w = -g.gradW.dot(g.xij) * g.Vj;
+        sum.add(g.ghost, Eigen::Matrix<double, D, 1>(w * (s.uViscous[g.j] - t.u)));
+    }
+    double scale(const PairTarget<D>&) const override { return k_; }
+    int channel() const override { return channel_; }
+    std::string summary() const override { return "toy drag"; }
+
+private:
+    double k_;
+    int channel_;
+};
+
+const bool toyDragRegistered = registerPairTerm<ToyDrag>("toyDrag", "WN_toyDrag", true);
+
+TEST(RuntimeTerm, ATermInOneFileIsSelectedComputedAndBookedInItsOwnChannel)
+{
+    ASSERT_TRUE(toyDragRegistered);
+    ASSERT_TRUE(pairTermTypes().count("toyDrag"));
+    const int channel = pairTermTypes().at("toyDrag").channel;
+    EXPECT_EQ(channelNames()[static_cast<std::size_t>(channel)], "WN_toyDrag");
+    EXPECT_TRUE(isNumerical(channel));
+
+    // The standing wave of the energy tests (validation.md 2(b): g = 1, rho0 = 1, L = 2, H = 1, steepness
+    // 0.1, nu = 0.004, c0 = 15, H/dx = 20), deltaSPH plus the toy term, for half a period, at two steps.
+    struct Result
+    {
+        double W, maxPower, maxResidual, E0;
+        std::string header;
+    };
+    auto run = [&](double maxCFL) {
+        const double L = 2, H = 1, g = 1, k = M_PI, eps = 0.1, dx = H / 20;
+        const double omega = std::sqrt(g * k * std::tanh(k * H)), E0 = eps * eps * g * H * H * L / 16;
+        const Tank tank = boxTank(2, dx, vector::Zero(), vector(L, 1.5 * H, 0), BoundaryType::wall);
+        ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(L, H, 0), 1, 15, vector(0, -g, 0));
+        const double Uk = eps * g * H * k / (2 * omega * std::cosh(k * H));
+        for (std::size_t i = 0; i < fluid.size(); ++i)
+        {
+            const vector& x = fluid.positions()[i];
+            fluid.vectorField("U")[i] =
+                vector(Uk * std::sin(k * x[0]) * std::cosh(k * x[1]), -Uk * std::cos(k * x[0]) * std::sinh(k * x[1]), 0);
+        }
+        FlowSettings settings = makeSettings(tank, presetText("deltaSPH", "drag { type toyDrag; k 1; }"), 1, 0.004, 15,
+                                             vector(0, -g, 0));
+        settings.timeStep.maxCFL = maxCFL;
+        EXPECT_EQ(settings.schemes.runtimeTerms.size(), 1u);
+        EXPECT_NE(settings.schemes.summary().find("toyDrag (run-time term, channel WN_toyDrag)"), std::string::npos)
+            << settings.schemes.summary();
+        const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                          ("sloshSPH_testRuntimeTerm_" + std::to_string(::getpid()) + "_" + std::to_string(maxCFL));
+        std::filesystem::remove_all(dir);
+        FunctionObjectList fos(Dictionary::parse("energy { type energy; writeInterval 100; }", "<functions>"),
+                               FunctionObjectContext{dir, "0", 12});
+        FlowSolver<2> solver(settings, fluid);
+        const auto e0 = solver.energies();
+        const EnergyState start{e0.EK, e0.EP, e0.EC};
+        fos.find<EnergyFunctionObject>()->setReference(start);
+        Result r{0, -HUGE_VAL, 0, E0, ""};
+        const double end = 0.5 * 2 * M_PI / omega;
+        double t = 0;
+        long index = 0;
+        while (t < end - 1e-12)
+        {
+            t += solver.step(t, end - t, [&] { fos.execute(SolverFlowView<2>(solver, t, index), false, false); });
+            r.maxPower = std::max(r.maxPower, solver.lastPowers()[channel]);
+            const auto e = solver.energies();
+            r.maxResidual = std::max(r.maxResidual, std::abs(EnergyFunctionObject::residual(EnergyState{e.EK, e.EP, e.EC}, start,
+                                                                                              solver.works())) / E0);
+            ++index;
+        }
+        fos.flush();
+        r.W = solver.works()[channel];
+        std::ifstream is(dir / "postProcessing/energy/0/energy.dat");
+        std::getline(is, r.header);
+        std::filesystem::remove_all(dir);
+        std::cout << "maxCFL " << maxCFL << ": toy drag work " << r.W / E0 << " E0, max power " << r.maxPower
+                  << ", max |residual| " << r.maxResidual << " E0\n";
+        return r;
+    };
+    const Result coarse = run(1.0), fine = run(0.5);
+    // It dissipates a sizeable share of the wave's energy, and its power is never above round-off.
+    EXPECT_LT(coarse.W, -0.05 * coarse.E0);
+    EXPECT_LT(coarse.maxPower, 1e-12 * coarse.E0);
+    // The budget closes with the new channel in it as it does without (the energy tests' bound, 0.1 % of
+    // E0), and like dt^4: a booking that disagreed with the force would leave a residual that does not
+    // shrink with the step (the energy tests' factor 8 for halving dt).
+    EXPECT_LT(coarse.maxResidual, 1e-3);
+    EXPECT_GT(coarse.maxResidual / fine.maxResidual, 8.0);
+    // energy.dat carries the channel's work and power columns.
+    EXPECT_NE(coarse.header.find("\tWN_toyDrag\t"), std::string::npos) << coarse.header;
+    EXPECT_NE(coarse.header.find("\tPN_toyDrag"), std::string::npos) << coarse.header;
+}
+
+// A misspelled built-in term is still an unknown keyword with its nearest name, not a run-time term.
+TEST(RuntimeTerm, AMisspelledBuiltInTermIsStillAnUnknownKeyword)
+{
+    const Tank tank = boxTank(2, 0.01, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
+    try
+    {
+        makeSettings(tank, presetText("deltaSPH", "viscocity { type laminar; }"), 1000, 1e-6, 10, vector::Zero());
+        FAIL() << "accepted";
+    }
+    catch (const IOError& err)
+    {
+        EXPECT_NE(std::string(err.what()).find("viscosity"), std::string::npos) << err.what();
+    }
+    EXPECT_THROW(makeSettings(tank, presetText("deltaSPH", "drag { type toyDrag; kk 1; }"), 1000, 1e-6, 10, vector::Zero()),
+                 IOError);
+}
+
+} // namespace
