@@ -21,6 +21,7 @@ option(SLOSHSPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(OpenMP REQUIRED)
+find_package(ZLIB REQUIRED)  # gzipped dictionaries (name.gz), read transparently
 
 # Build identification printed in every application's header.
 execute_process(COMMAND git describe --always --dirty

@@ -22,7 +22,7 @@ function(sloshsph_add_test_suite name dir)
                        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
-sloshsph_add_test_suite(testParticleFields particleFields particleFields)
+sloshsph_add_test_suite(testParticleFields particleFields particleFields ZLIB::ZLIB)  # zlib: the tests write .gz files
 sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
 sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing)

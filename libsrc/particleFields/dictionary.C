@@ -4,8 +4,10 @@
 #include "durableFile.H"
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <ostream>
 #include <regex>
 #include <sstream>
@@ -105,7 +108,10 @@ std::string tokensText(const std::vector<Token>& tokens)
     for (std::size_t i = 0; i < tokens.size(); ++i)
     {
         if (i > 0 && spaceBetween(tokens[i - 1], tokens[i])) out += ' ';
-        out += tokens[i].kind == Token::Kind::string ? quoted(tokens[i].text) : tokens[i].text;
+        if (tokens[i].verbatim)
+            out += "#{" + tokens[i].text + "#}";
+        else
+            out += tokens[i].kind == Token::Kind::string ? quoted(tokens[i].text) : tokens[i].text;
     }
     return out;
 }
@@ -291,6 +297,18 @@ private:
         advanceTo(i + 1);
     }
 
+    // #{ ... #}: OpenFOAM's verbatim string (C++ code, shell lines); nothing inside is interpreted.
+    void readVerbatim(Token& t)
+    {
+        const std::size_t close = text_.find("#}", pos_ + 2);
+        if (close == std::string::npos)
+            fail(line_, "unterminated verbatim block '#{': end of file reached before '#}'");
+        t.kind = Token::Kind::string;
+        t.verbatim = true;
+        t.text = text_.substr(pos_ + 2, close - pos_ - 2);
+        advanceTo(close + 2);
+    }
+
     bool next(Token& t)
     {
         skipSpaceAndComments();
@@ -299,7 +317,11 @@ private:
         t.line = line_;
         t.begin = static_cast<long>(pos_);
         const char c = text_[pos_];
-        if (isPunctuationChar(c))
+        if (c == '#' && at(pos_ + 1) == '{')
+        {
+            readVerbatim(t);
+        }
+        else if (isPunctuationChar(c))
         {
             t.kind = Token::Kind::punctuation;
             t.text = std::string(1, c);
@@ -322,12 +344,46 @@ private:
     }
 };
 
+bool isGzipped(const fs::path& file) { return file.extension() == ".gz"; }
+
+// `file` itself, else `file`.gz when only the compressed one exists (OpenFOAM reads either).
+fs::path plainOrGzipped(const fs::path& file)
+{
+    std::error_code ec;
+    if (fs::exists(file, ec) || isGzipped(file)) return file;
+    fs::path gzipped = file;
+    gzipped += ".gz";
+    return fs::is_regular_file(gzipped, ec) ? gzipped : file;
+}
+
+std::string readGzippedText(const fs::path& file, const std::string& where, int fromLine)
+{
+    gzFile in = gzopen(file.c_str(), "rb");
+    if (!in) throw IOError(where, fromLine, "", "cannot open file '" + file.string() + "' for reading: " + std::strerror(errno));
+    std::string text;
+    std::array<char, 65536> buffer{};
+    int count = 0;
+    while ((count = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0)
+        text.append(buffer.data(), static_cast<std::size_t>(count));
+    // A torn file reads as a short one with Z_BUF_ERROR set, not as a failed read.
+    int status = Z_OK;
+    std::string cause = gzerror(in, &status);
+    const std::string pathPrefix = file.string() + ": ";  // zlib names the file itself
+    if (cause.compare(0, pathPrefix.size(), pathPrefix) == 0) cause.erase(0, pathPrefix.size());
+    gzclose(in);
+    if (count < 0 || status != Z_OK)
+        throw IOError(where, fromLine, "",
+                      "cannot decompress '" + file.string() + "': " + cause + " (expected a complete gzip file)");
+    return text;
+}
+
 std::string readFileText(const fs::path& file, const std::string& fromFile, int fromLine)
 {
     // Reported where the file was asked for: the #include line, or the file itself.
     const std::string where = fromFile.empty() ? file.string() : fromFile;
     std::error_code ec;
     if (fs::is_directory(file, ec)) throw IOError(where, fromLine, "", "'" + file.string() + "' is a directory, not a file");
+    if (isGzipped(file)) return readGzippedText(file, where, fromLine);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw IOError(where, fromLine, "", "cannot open file '" + file.string() + "' for reading");
     std::ostringstream text;
@@ -453,8 +509,11 @@ public:
     }
 
     // $a, $a/b, $../a, $/a: the first name is looked up in `scope`, then in its enclosing scopes.
+    // Without a '/', a path with a '.' or a leading ':' is dot-scoped (OpenFOAM.com's syntax).
     static const Entry* lookupMacro(const Dictionary& scope, std::string path)
     {
+        if (!path.empty() && path.find('/') == std::string::npos && (path[0] == ':' || path.find('.') != std::string::npos))
+            return lookupDotScoped(scope, path);
         const Dictionary* dict = &scope;
         if (!path.empty() && path[0] == '/')
         {
@@ -491,6 +550,69 @@ public:
     }
 
 private:
+    // `key` in `dict`, or in its enclosing scopes too when searchUp; `owner` is where it was found.
+    static const Entry* findInScope(const Dictionary* dict, const std::string& key, bool searchUp, const Dictionary*& owner)
+    {
+        for (; dict; dict = searchUp ? dict->parent_ : nullptr)
+        {
+            if (const Entry* found = dict->findEntry(key))
+            {
+                owner = dict;
+                return found;
+            }
+        }
+        return nullptr;
+    }
+
+    // $:a.b from the top; $.x in this scope only, $..x in the parent (one level up per further '.');
+    // $a.b: a as a plain macro, then b inside it. A keyword that itself holds dots (a.b) is found when
+    // a alone is not, as OpenFOAM falls back to a.b, a.b.c, ...
+    static const Entry* lookupDotScoped(const Dictionary& scope, std::string path)
+    {
+        const Dictionary* dict = &scope;
+        bool searchUp = true;
+        if (path[0] == ':')
+        {
+            while (dict->parent_) dict = dict->parent_;
+            path.erase(0, 1);
+            searchUp = false;
+        }
+        else if (path[0] == '.')
+        {
+            std::size_t dots = 0;
+            while (dots < path.size() && path[dots] == '.') ++dots;
+            for (std::size_t up = 1; up < dots; ++up)
+            {
+                if (!dict->parent_) return nullptr;
+                dict = dict->parent_;
+            }
+            path.erase(0, dots);
+            searchUp = false;
+        }
+        std::vector<std::string> parts;
+        std::stringstream in(path);
+        for (std::string part; std::getline(in, part, '.');)
+            if (!part.empty()) parts.push_back(part);
+        for (std::size_t i = 0; i < parts.size();)
+        {
+            std::string key = parts[i];
+            const Dictionary* owner = nullptr;
+            const Entry* found = findInScope(dict, key, searchUp, owner);
+            while (!found && i + 1 < parts.size())
+            {
+                key += "." + parts[++i];
+                found = findInScope(dict, key, searchUp, owner);
+            }
+            if (!found) return nullptr;
+            owner->macroSources_.insert(found->keyword);
+            if (++i == parts.size()) return found;
+            if (!found->isDict()) return nullptr;
+            dict = found->dict.get();
+            searchUp = false;
+        }
+        return nullptr;
+    }
+
     struct Source
     {
         const std::vector<Token>& tokens;
@@ -751,9 +873,14 @@ private:
     {
         const Entry* source = lookupMacro(dict, macroPath(t.text));
         if (!source)
-            throw IOError(src.file, t.line, t.text,
-                          "undefined macro '" + t.text + "': no earlier entry '" + macroPath(t.text) +
-                              "' in this scope or an enclosing one");
+        {
+            // OpenFOAM expands it to nothing (its tutorials leave such lines for optional settings);
+            // a warning, so a misspelled macro does not pass unseen.
+            std::cerr << "--> sloshSPH Warning: undefined macro '" << t.text
+                      << "' in place of a keyword expands to nothing (no earlier entry '" << macroPath(t.text)
+                      << "' in this scope or an enclosing one)\n    file: " << src.file << " at line " << t.line << ".\n";
+            return;
+        }
         if (!source->isDict())
             throw IOError(src.file, t.line, t.text,
                           "macro '" + t.text + "' in place of a keyword must name a sub-dictionary, but '" +
@@ -770,7 +897,9 @@ private:
 
     void directive(Source& src, Dictionary& dict, const Token& t)
     {
-        if (t.text == "#include" || t.text == "#includeIfPresent" || t.text == "#includeEtc")
+        // #sinclude: OpenFOAM.com's short name for #includeIfPresent.
+        const bool ifPresent = t.text == "#includeIfPresent" || t.text == "#sinclude";
+        if (t.text == "#include" || ifPresent || t.text == "#includeEtc")
         {
             if (src.atEnd() || !isWordOrString(src.peek()))
                 throw IOError(src.file, t.line, t.text, "expected a file name after " + t.text);
@@ -778,14 +907,21 @@ private:
             fs::path path = name.text;
             if (t.text == "#includeEtc")
                 path = Dictionary::etcDir() / path;
+            else if (name.text.compare(0, 1, "<") == 0)
+                path = expandCaseTag(src, t, name);
             else if (path.is_relative())
                 path = src.folder / path;
+            path = plainOrGzipped(path);
             std::error_code ec;
             if (!fs::is_regular_file(path, ec))
             {
-                if (t.text == "#includeIfPresent") return;
-                std::string message = "cannot open included file '" + name.text + "' (looked for " + path.string() + ")";
-                if (t.text == "#includeEtc") message += "; the etc folder is $SLOSHSPH_ETC if set, else the source tree's etc/";
+                if (ifPresent) return;
+                std::string message = "cannot open included file '" + name.text + "' (looked for " + path.string();
+                if (t.text == "#includeEtc")
+                    message += "): sloshSPH has its own etc/ folder (" + Dictionary::etcDir().string() +
+                               ": $SLOSHSPH_ETC if set, else the installed or the source tree's etc/) and does not read OpenFOAM's";
+                else
+                    message += " and " + path.string() + ".gz)";
                 throw IOError(src.file, t.line, t.text, message);
             }
             includeFile(src, dict, t, path);
@@ -816,7 +952,42 @@ private:
             }
         }
         throw IOError(src.file, t.line, t.text,
-                      "unknown directive '" + t.text + "'; supported are #include, #includeIfPresent, #includeEtc and #remove");
+                      "unknown directive '" + t.text +
+                          "'; supported are #include, #includeIfPresent (#sinclude), #includeEtc and #remove");
+    }
+
+    // The case directory: the parent of the nearest system/ or constant/ folder above `folder`.
+    static fs::path caseDirAbove(const fs::path& folder)
+    {
+        std::error_code ec;
+        const fs::path absolute = fs::absolute(folder.empty() ? fs::path(".") : folder, ec).lexically_normal();
+        for (fs::path p = absolute; !p.empty() && p.has_relative_path(); p = p.parent_path())
+            if (p.filename() == "system" || p.filename() == "constant") return p.parent_path();
+        return {};
+    }
+
+    // <case>/x, <system>/x, <constant>/x: OpenFOAM's tags for the case's folders.
+    fs::path expandCaseTag(const Source& src, const Token& directive, const Token& name) const
+    {
+        const std::string& text = name.text;
+        const std::size_t close = text.find('>');
+        const std::string tag = close == std::string::npos ? text : text.substr(0, close + 1);
+        if (tag != "<case>" && tag != "<system>" && tag != "<constant>")
+            throw IOError(src.file, name.line, directive.text,
+                          "unknown tag '" + tag + "' in the file name '" + text +
+                              "': expected <case>, <system> or <constant>");
+        fs::path caseDir = caseDirAbove(src.folder);
+        // The chain's first entry is a canonical path only when a file was read (not parsed text).
+        if (caseDir.empty() && !includeChain_.empty() && fs::path(includeChain_.front()).is_absolute())
+            caseDir = caseDirAbove(fs::path(includeChain_.front()).parent_path());
+        if (caseDir.empty())
+            throw IOError(src.file, name.line, directive.text,
+                          "cannot resolve '" + tag + "' in '" + text +
+                              "': expected the file (or the file first read) to be inside a case's system/ or constant/ folder");
+        std::string rest = text.substr(tag.size());
+        while (!rest.empty() && rest[0] == '/') rest.erase(0, 1);
+        const fs::path base = tag == "<case>" ? caseDir : caseDir / tag.substr(1, tag.size() - 2);
+        return rest.empty() ? base : base / rest;
     }
 
     // A word removes that keyword; a quoted string is a regular expression over the keywords.
@@ -903,7 +1074,8 @@ Dictionary& Dictionary::operator=(const Dictionary& other)
 
 Dictionary Dictionary::read(const fs::path& file)
 {
-    return parse(readFileText(file, "", 0), file.string());
+    const fs::path actual = plainOrGzipped(file);
+    return parse(readFileText(actual, "", 0), actual.string());
 }
 
 Dictionary Dictionary::parse(const std::string& text, const std::string& fileName)
@@ -921,6 +1093,15 @@ fs::path Dictionary::etcDir()
 {
     const char* fromEnvironment = std::getenv("SLOSHSPH_ETC");
     if (fromEnvironment && *fromEnvironment) return fromEnvironment;
+    // An installed application (cmake --install) has its etc/ beside its bin/; in the source tree
+    // (platforms/bin) there is none there, and the source tree's is used.
+    std::error_code ec;
+    const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+    {
+        const fs::path installed = executable.parent_path().parent_path() / "etc";
+        if (fs::is_directory(installed / "caseDicts", ec)) return installed;
+    }
     return SLOSHSPH_SOURCE_ETC;
 }
 

@@ -1,9 +1,18 @@
 // sloshSPH: dictionaries in OpenFOAM syntax, read and written by our own parser.
 //
 // Supported: banner and FoamFile header, // and /* */ comments, nested dictionaries, lists and
-// vectors, $macro substitution (scope separator '/', as OpenFOAM-dev: $a/b, $../x, $/top),
-// #include "file" (relative to the including file), #includeEtc "caseDicts/..." (from etc/),
-// #remove keyword / #remove (k1 k2), and values carrying a unit in brackets (0.1 [mm]).
+// vectors, $macro substitution (scope separator '/', as OpenFOAM-dev: $a/b, $../x, $/top; and '.',
+// as OpenFOAM.com: $a.b, $..x (the parent's x; each further '.' one level up), ${..a.b}, $:top.x),
+// #include "file" (relative to the including file), #includeIfPresent and its alias #sinclude,
+// #includeEtc "caseDicts/..." (from sloshSPH's etc/, never OpenFOAM's), #remove keyword /
+// #remove (k1 k2), verbatim blocks #{ ... #} (an opaque string value under any keyword), and values
+// carrying a unit in brackets (0.1 [mm]).
+// Include paths may start with <case>/, <system>/ or <constant>/. The case directory is the parent of
+// the nearest system/ or constant/ folder above the including file; when that file is in neither (an
+// etc/ file), the top-level file's is used, and when neither is, the tag is an error.
+// A file that exists only gzipped (name.gz) is read transparently, for #include as for read().
+// An undefined $macro in place of a keyword ($p; as OpenFOAM's tutorials leave them) expands to
+// nothing, with a warning on stderr naming the file and line; inside a value it is an error.
 // Limits, each an IOError naming file and line: sub-dictionaries, brackets and #include files nest at
 // most 256 levels; a quoted (regular expression) keyword is matched only against keywords whose
 // length times (1 + the pattern's groups and alternatives) is at most 8192 (std::regex recurses per
@@ -51,6 +60,7 @@ struct Token
     std::string text;     // as written (for a string: without the quotes)
     double number = 0;    // for numbers
     bool isInteger = false;
+    bool verbatim = false;  // a string written as #{ ... #} (written back the same way)
     int line = 0;
     // Byte offsets [begin, end) in the file the token was read from; -1 when substituted from elsewhere.
     long begin = -1, end = -1;
@@ -91,7 +101,8 @@ public:
     // Parse text; fileName is used in messages and as the base for relative #include.
     static Dictionary parse(const std::string& text, const std::string& fileName = "<string>");
 
-    // Where #includeEtc looks: $SLOSHSPH_ETC if set, else the etc/ folder of the source tree.
+    // Where #includeEtc looks: $SLOSHSPH_ETC if set, else the installed etc/ beside the running
+    // program's bin/ (<prefix>/etc, when it has caseDicts/), else the etc/ folder of the source tree.
     static std::filesystem::path etcDir();
 
     // -- identity

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -921,4 +922,165 @@ TEST_F(DictionaryFiles, MissingKeywordIsReportedAtTheMisspelledEntry)
     // With nothing near, the dictionary's own line as before.
     e = ioErrorOf([&] { d.getScalar("somethingElse"); });
     EXPECT_EQ(e.line(), 1);
+}
+
+// ------------------------------------------------------------ OpenFOAM constructs from issue 13
+
+namespace
+{
+
+void writeGzipped(const fs::path& file, const std::string& text)
+{
+    gzFile out = gzopen(file.c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+    ASSERT_EQ(gzclose(out), Z_OK);
+}
+
+} // namespace
+
+TEST_F(DictionaryFiles, SincludeIsIncludeIfPresent)
+{
+    write("there.dict", "b 2;\n");
+    const fs::path main = write("main.dict", "#sinclude \"absent.dict\"\n#sinclude \"there.dict\"\na 1;\n");
+    const Dictionary d = Dictionary::read(main);
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"b", "a"}));
+}
+
+TEST_F(DictionaryFiles, CaseTagsInIncludePathsNameTheCaseFolders)
+{
+    write("tank/system/sampling", "samples 3;\n");
+    write("tank/constant/g", "g (0 -9.81 0);\n");
+    write("tank/caseSettings", "owner me;\n");
+    // An include outside any case (an etc/ file) resolves the tags against the file first read.
+    write("etc/functions", "#include \"<system>/sampling\"\n");
+    const fs::path controlDict =
+        write("tank/system/controlDict",
+              "#include \"<constant>/g\"\n#include \"<case>/caseSettings\"\n#include \"" + (dir_ / "etc/functions").string() + "\"\n");
+    const Dictionary d = Dictionary::read(controlDict);
+    EXPECT_EQ(d.getVector("g")[1], -9.81);
+    EXPECT_EQ(d.getWord("owner"), "me");
+    EXPECT_EQ(d.getLabel("samples"), 3);
+    // From a sub-folder of constant/ as well: the nearest system/ or constant/ above.
+    const fs::path deep = write("tank/constant/motion/table", "#include \"<system>/sampling\"\n");
+    EXPECT_EQ(Dictionary::read(deep).getLabel("samples"), 3);
+
+    // Outside any case: an error naming the file, the line and what was expected.
+    const fs::path loose = write("loose/controlDict", "a 1;\n#include \"<system>/sampling\"\n");
+    IOError e = ioErrorOf([&] { Dictionary::read(loose); });
+    EXPECT_EQ(e.file(), loose.string());
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.keyword(), "#include");
+    EXPECT_TRUE(contains(e.message(), "system/ or constant/")) << e.what();
+    const fs::path unknownTag = write("tank/system/other", "#include \"<home>/x\"\n");
+    e = ioErrorOf([&] { Dictionary::read(unknownTag); });
+    EXPECT_TRUE(contains(e.message(), "<case>, <system> or <constant>")) << e.what();
+}
+
+TEST_F(DictionaryFiles, VerbatimBlocksAreOpaqueStrings)
+{
+    const std::string text = "fo\n{\n    codeWrite\n    #{\n        Info<< \"a; } { // not a comment\";\n    #};\n"
+                             "    condition #{ x > 1 #};\n}\nafter 1;\n";
+    const Dictionary d = Dictionary::parse(text, "controlDict");
+    const Dictionary& fo = d.subDict("fo");
+    const auto& code = fo.entry("codeWrite").value;
+    ASSERT_EQ(code.size(), 1u);
+    EXPECT_TRUE(code[0].verbatim);
+    EXPECT_EQ(code[0].text, "\n        Info<< \"a; } { // not a comment\";\n    ");
+    EXPECT_EQ(fo.getWord("condition"), " x > 1 ");
+    EXPECT_EQ(d.getLabel("after"), 1);
+    EXPECT_EQ(d.entry("after").line, 9);  // lines inside the block are counted
+    // Written back as a verbatim block.
+    EXPECT_TRUE(contains(d.str(), "#{ x > 1 #}")) << d.str();
+    EXPECT_EQ(Dictionary::parse(d.str()), d);
+
+    const IOError e = parseError("a 1;\ncode #{\n  int x;\n");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(contains(e.message(), "'#}'")) << e.what();
+}
+
+TEST_F(DictionaryFiles, UndefinedMacroAtKeywordPositionExpandsToNothingWithAWarning)
+{
+    const fs::path file = write("controlDict", "functions\n{\n    $p;\n    ${_visualization};\n    a 1;\n}\n");
+    ::testing::internal::CaptureStderr();
+    const Dictionary d = Dictionary::read(file);
+    const std::string warnings = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(d.subDict("functions").keys(), (std::vector<std::string>{"a"}));
+    EXPECT_TRUE(contains(warnings, "'$p'")) << warnings;
+    EXPECT_TRUE(contains(warnings, file.string() + " at line 3")) << warnings;
+    EXPECT_TRUE(contains(warnings, "'${_visualization}'")) << warnings;
+    EXPECT_TRUE(contains(warnings, file.string() + " at line 4")) << warnings;
+    // Inside a value it stays an error.
+    const IOError e = parseError("a $p;\n");
+    EXPECT_TRUE(contains(e.message(), "undefined macro '$p'")) << e.what();
+}
+
+TEST_F(DictionaryFiles, GzippedFilesAreReadTransparently)
+{
+    writeGzipped(dir_ / "sampling.gz", "sets { probe 1; }\n");
+    const fs::path main = write("controlDict", "a 1;\n#include \"sampling\"\n");
+    const Dictionary d = Dictionary::read(main);
+    EXPECT_EQ(d.subDict("sets").getLabel("probe"), 1);
+    // The file itself may be the gzipped one: read("x") finds x.gz, as OpenFOAM does.
+    writeGzipped(dir_ / "fvSchemes.gz", "b 2;\n");
+    const Dictionary s = Dictionary::read(dir_ / "fvSchemes");
+    EXPECT_EQ(s.getLabel("b"), 2);
+    EXPECT_EQ(s.file(), (dir_ / "fvSchemes.gz").string());
+
+    // A torn gzip file is an error naming it and the #include line.
+    std::string bytes;
+    {
+        writeGzipped(dir_ / "whole.gz", std::string(10000, 'x') + " 1;\n");
+        std::ifstream in(dir_ / "whole.gz", std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    write("torn.gz", bytes.substr(0, bytes.size() / 2));
+    const fs::path withTorn = write("withTorn", "\n#include \"torn\"\n");
+    const IOError e = ioErrorOf([&] { Dictionary::read(withTorn); });
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(contains(e.message(), "torn.gz")) << e.what();
+    // Neither: both names in the message.
+    const IOError missing = parseError("#include \"nowhere\"\n");
+    EXPECT_TRUE(contains(missing.message(), "nowhere.gz")) << missing.what();
+}
+
+TEST_F(DictionaryFiles, DotScopedMacrosAsOpenFoamCom)
+{
+    const Dictionary d = Dictionary::parse("top 3;\n"
+                                           "root { path \"/data\"; sub { x 1; } }\n"
+                                           "dotted.key 7;\n"
+                                           "a\n{\n    b 2;\n    c { d 4; }\n"
+                                           "    inner\n    {\n        local 5;\n"
+                                           "        y $..b;\n        z ${..c.d};\n        w $...top;\n"
+                                           "        v $:root.path;\n        u $root.sub.x;\n        t $.local;\n"
+                                           "        k $dotted.key;\n        s $/top;\n    }\n}\n");
+    const Dictionary& inner = d.subDict("a").subDict("inner");
+    EXPECT_EQ(inner.getLabel("y"), 2);
+    EXPECT_EQ(inner.getLabel("z"), 4);
+    EXPECT_EQ(inner.getLabel("w"), 3);
+    EXPECT_EQ(inner.getWord("v"), "/data");
+    EXPECT_EQ(inner.getLabel("u"), 1);
+    EXPECT_EQ(inner.getLabel("t"), 5);
+    EXPECT_EQ(inner.getLabel("k"), 7);
+    EXPECT_EQ(inner.getLabel("s"), 3);  // the '/' scoping alongside
+
+    // $.x looks in this scope only; above the top there is nothing.
+    IOError e = parseError("x 1;\na { y $.x; }\n");
+    EXPECT_TRUE(contains(e.message(), "undefined macro '$.x'")) << e.what();
+    EXPECT_EQ(e.line(), 2);
+    e = parseError("a { y $....x; }\n");
+    EXPECT_TRUE(contains(e.message(), "undefined macro")) << e.what();
+    // A dictionary merged at keyword position with a dot path.
+    const Dictionary m = Dictionary::parse("base { p 1; }\ncopy { q 2; $..base; }\n");
+    EXPECT_EQ(m.subDict("copy").getLabel("p"), 1);
+}
+
+TEST_F(DictionaryFiles, IncludeEtcOfAnOpenFoamFileSaysSloshSphHasItsOwnEtc)
+{
+    const IOError e = ioErrorOf([&] { Dictionary::parse("\n#includeEtc \"caseDicts/postProcessing/visualization/streamlines.cfg\"\n", "controlDict"); });
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.keyword(), "#includeEtc");
+    EXPECT_TRUE(contains(e.message(), "streamlines.cfg")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "sloshSPH has its own etc/")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "does not read OpenFOAM's")) << e.what();
 }
