@@ -47,7 +47,7 @@ bool Application::parse(int argc, char** argv)
     if (case_.has_parent_path() && case_.filename().empty()) case_ = case_.parent_path();  // no trailing '/'
 
     if (!fs::is_directory(case_)) throw std::runtime_error("case directory " + case_.string() + " does not exist");
-    printHeader();
+    if (banner_) printHeader();
     return true;
 }
 

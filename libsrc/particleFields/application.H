@@ -28,6 +28,8 @@ public:
 
     // Parses the command line; on -help prints the usage and returns false. Prints the header.
     bool parse(int argc, char** argv);
+    // No header (OpenFOAM's argList::noBanner), for a utility whose output is piped into scripts.
+    void noBanner() { banner_ = false; }
 
     const std::string& name() const { return name_; }
     const std::filesystem::path& casePath() const { return case_; }
@@ -44,6 +46,7 @@ private:
     std::string name_;
     std::string synopsis_;
     bool readsTimes_;
+    bool banner_ = true;
     boost::program_options::options_description options_;
     boost::program_options::positional_options_description positional_;
     boost::program_options::variables_map vm_;
