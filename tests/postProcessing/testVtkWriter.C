@@ -404,6 +404,82 @@ TEST(ParticlesToVTK, LatestTimeKeepsTheIndexAmongAllTimes)
     EXPECT_TRUE(fs::exists(caseDir / "VTK/fluid/fluid_0000.vtp"));
 }
 
+// A later run adds its times to the collection of earlier runs (merged by time) instead of replacing it.
+TEST(ParticlesToVTK, LatestTimeAddsToTheCollection)
+{
+    TemporaryDirectory dir;
+    const fs::path caseDir = dir.path() / "case";
+    fs::create_directories(caseDir);
+    writeTestCase(caseDir, makeParticleSet("fluid", 120, 40), makeParticleSet("fluid", 120, 41),
+                  makeParticleSet("wall", 12, 42));
+    const fs::path log = dir.path() / "log";
+    ASSERT_EQ(runParticlesToVTK("-case \"" + caseDir.string() + "\" -time 0", log), 0) << readText(log);
+    ASSERT_EQ(readCollection(caseDir / "VTK/fluid.pvd").size(), 1u);
+
+    // A new time written by the solver, then -latestTime: the collection has both.
+    sph::FieldWriteOptions binary;
+    binary.format = sph::WriteFormat::binary;
+    const sph::ParticleSet fluid1 = makeParticleSet("fluid", 120, 43);
+    sph::writeTimeFolder(caseDir, "0.5", {&fluid1}, uniformTime(0.5, 10), binary);
+    ASSERT_EQ(runParticlesToVTK("-case \"" + caseDir.string() + "\" -latestTime", log), 0) << readText(log);
+    std::vector<CollectionRow> rows = readCollection(caseDir / "VTK/fluid.pvd");
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].file, "fluid/fluid_0000.vtp");
+    EXPECT_EQ(rows[1].file, "fluid/fluid_0001.vtp");
+    EXPECT_EQ(std::stod(rows[1].timestep), 0.5);
+    expectVtpMatches(caseDir / "VTK/fluid/fluid_0001.vtp", fluid1, 0.5);
+
+    // The same time again replaces its entry (no duplicate); an entry whose file is gone is dropped.
+    ASSERT_EQ(runParticlesToVTK("-case \"" + caseDir.string() + "\" -latestTime", log), 0) << readText(log);
+    EXPECT_EQ(readCollection(caseDir / "VTK/fluid.pvd").size(), 2u);
+    fs::remove(caseDir / "VTK/fluid/fluid_0000.vtp");
+    ASSERT_EQ(runParticlesToVTK("-case \"" + caseDir.string() + "\" -latestTime", log), 0) << readText(log);
+    rows = readCollection(caseDir / "VTK/fluid.pvd");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].file, "fluid/fluid_0001.vtp");
+}
+
+TEST(VtkParticleWriter, CollectionsReadBackAndMergeByTime)
+{
+    TemporaryDirectory dir;
+    const fs::path pvd = dir.path() / "fluid.pvd";
+    EXPECT_TRUE(sph::readVtkCollection(pvd).empty());  // none yet
+    const std::vector<sph::VtkCollectionEntry> written = {{0.0, "a.vtp"}, {0.1, "odd & \"quoted\" <b>.vtp"}, {1e-7, "c.vtp"}};
+    sph::writeVtkCollection(pvd, written);
+    const std::vector<sph::VtkCollectionEntry> read = sph::readVtkCollection(pvd);
+    ASSERT_EQ(read.size(), written.size());
+    for (std::size_t i = 0; i < read.size(); ++i)
+    {
+        EXPECT_EQ(read[i].time, written[i].time);  // exact: written as the shortest exact text
+        EXPECT_EQ(read[i].file, written[i].file);
+    }
+
+    const auto merged = sph::mergeVtkCollections(read, {{0.1, "new.vtp"}, {0.05, "d.vtp"}});
+    ASSERT_EQ(merged.size(), 4u);
+    EXPECT_EQ(merged[0].file, "a.vtp");
+    EXPECT_EQ(merged[1].file, "c.vtp");
+    EXPECT_EQ(merged[2].file, "d.vtp");
+    EXPECT_EQ(merged[3].file, "new.vtp");
+
+    // A malformed collection names the file, the line and the attribute.
+    std::ofstream(pvd) << "<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"x1\" file=\"a.vtp\"/>\n";
+    try
+    {
+        sph::readVtkCollection(pvd);
+        ADD_FAILURE() << "expected an error";
+    }
+    catch (const std::runtime_error& e)
+    {
+        const std::string message = e.what();
+        EXPECT_NE(message.find(pvd.string() + " at line 3, attribute 'timestep'"), std::string::npos) << message;
+        EXPECT_NE(message.find("expected a finite number"), std::string::npos) << message;
+    }
+    std::ofstream(pvd) << "<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"1\"/>\n";
+    EXPECT_THROW(sph::readVtkCollection(pvd), std::runtime_error);
+    std::ofstream(pvd) << "not xml\n";
+    EXPECT_THROW(sph::readVtkCollection(pvd), std::runtime_error);
+}
+
 TEST(ParticlesToVTK, FailsOnACaseWithoutTimes)
 {
     TemporaryDirectory dir;

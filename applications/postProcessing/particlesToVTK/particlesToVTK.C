@@ -1,7 +1,10 @@
 // particlesToVTK: every particle set of the selected time folders as VTK XML PolyData, for ParaView.
 //
 //   VTK/<set>/<set>_<index>.vtp   index = the time's position among all times of the case
-//   VTK/<set>.pvd                 the times written by this run, to open as one animated dataset
+//   VTK/<set>.pvd                 every time written so far, to open as one animated dataset: the
+//                                 times of this run merged into the existing collection (an entry
+//                                 of the same time replaced), so -latestTime adds a time; entries
+//                                 whose .vtp no longer exists are dropped
 //
 // The time folders stay the ground truth (and the restart); these files are for viewing only.
 
@@ -71,10 +74,16 @@ int particlesToVTK(int argc, char** argv)
     }
 
     std::cout << "\n";
-    for (const auto& [setName, entries] : collections)
+    for (const auto& [setName, added] : collections)
     {
-        sph::writeVtkCollection(vtkDir / (setName + ".pvd"), entries);
-        std::cout << "Collection VTK/" << setName << ".pvd: " << entries.size() << " time(s)\n";
+        const fs::path pvd = vtkDir / (setName + ".pvd");
+        std::vector<sph::VtkCollectionEntry> kept;
+        for (sph::VtkCollectionEntry& entry : sph::readVtkCollection(pvd))
+            if (fs::exists(vtkDir / entry.file)) kept.push_back(std::move(entry));
+        const std::vector<sph::VtkCollectionEntry> entries = sph::mergeVtkCollections(std::move(kept), added);
+        sph::writeVtkCollection(pvd, entries);
+        std::cout << "Collection VTK/" << setName << ".pvd: " << entries.size() << " time(s), " << added.size()
+                  << " written now\n";
     }
     return app.end();
 }

@@ -11,8 +11,11 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -198,6 +201,100 @@ void writeVtkCollection(const fs::path& file, const std::vector<VtkCollectionEnt
         }
     }
     renameIntoPlace(temporary, file);
+}
+
+namespace
+{
+
+std::string xmlUnescaped(const std::string& text)
+{
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i)
+    {
+        if (text[i] == '&')
+        {
+            const std::size_t semicolon = text.find(';', i);
+            const std::string entity = semicolon == std::string::npos ? "" : text.substr(i, semicolon - i + 1);
+            const char* replacement = entity == "&amp;" ? "&" : entity == "&lt;" ? "<" : entity == "&gt;" ? ">"
+                                    : entity == "&quot;" ? "\"" : entity == "&apos;" ? "'" : nullptr;
+            if (replacement)
+            {
+                out += replacement;
+                i = semicolon;
+                continue;
+            }
+        }
+        out += text[i];
+    }
+    return out;
+}
+
+[[noreturn]] void collectionError(const fs::path& file, int line, const std::string& attribute, const std::string& what)
+{
+    std::string where = file.string() + " at line " + std::to_string(line);
+    if (!attribute.empty()) where += ", attribute '" + attribute + "'";
+    throw std::runtime_error(what + "\n\nfile: " + where + ".");
+}
+
+} // namespace
+
+std::vector<VtkCollectionEntry> readVtkCollection(const fs::path& file)
+{
+    std::vector<VtkCollectionEntry> entries;
+    std::error_code ec;
+    if (!fs::exists(file, ec)) return entries;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot open " + file.string() + " for reading");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    auto lineAt = [&](std::size_t offset) {
+        return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+    };
+    if (text.find("<Collection") == std::string::npos)
+        collectionError(file, 1, "", "not a VTK collection: expected <VTKFile type=\"Collection\"> with a <Collection> element");
+
+    for (std::size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1))
+    {
+        const int line = lineAt(at);
+        const std::size_t close = text.find('>', at);
+        if (close == std::string::npos) collectionError(file, line, "", "unterminated <DataSet element: expected '/>'");
+        const std::string element = text.substr(at, close - at);
+        auto attribute = [&](const std::string& name) {
+            const std::string key = " " + name + "=\"";
+            const std::size_t begin = element.find(key);
+            if (begin == std::string::npos)
+                collectionError(file, line, name, "<DataSet> without " + name + "=\"...\": expected both timestep and file");
+            const std::size_t valueBegin = begin + key.size();
+            const std::size_t valueEnd = element.find('"', valueBegin);
+            if (valueEnd == std::string::npos) collectionError(file, line, name, "unterminated attribute value: expected '\"'");
+            return xmlUnescaped(element.substr(valueBegin, valueEnd - valueBegin));
+        };
+        VtkCollectionEntry entry;
+        const std::string timestep = attribute("timestep");
+        const auto parsed = std::from_chars(timestep.data(), timestep.data() + timestep.size(), entry.time);
+        if (parsed.ec != std::errc() || parsed.ptr != timestep.data() + timestep.size() || !std::isfinite(entry.time))
+            collectionError(file, line, "timestep", "'" + timestep + "' is not a time: expected a finite number");
+        entry.file = attribute("file");
+        entries.push_back(std::move(entry));
+    }
+    return entries;
+}
+
+std::vector<VtkCollectionEntry> mergeVtkCollections(std::vector<VtkCollectionEntry> existing,
+                                                    const std::vector<VtkCollectionEntry>& added)
+{
+    auto sameTime = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); };
+    for (const VtkCollectionEntry& entry : added)
+    {
+        existing.erase(std::remove_if(existing.begin(), existing.end(),
+                                      [&](const VtkCollectionEntry& old) { return sameTime(old.time, entry.time); }),
+                       existing.end());
+        existing.push_back(entry);
+    }
+    std::stable_sort(existing.begin(), existing.end(),
+                     [](const VtkCollectionEntry& a, const VtkCollectionEntry& b) { return a.time < b.time; });
+    return existing;
 }
 
 } // namespace sph

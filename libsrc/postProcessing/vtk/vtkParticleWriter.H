@@ -35,4 +35,14 @@ struct VtkCollectionEntry
 // Write a .pvd listing `entries` in the given order. Throws std::runtime_error when it cannot.
 void writeVtkCollection(const std::filesystem::path& file, const std::vector<VtkCollectionEntry>& entries);
 
+// The <DataSet> entries of a .pvd as written above (empty when the file does not exist). A file that
+// is not such a collection is an error naming the file, the line, the attribute and what was expected.
+std::vector<VtkCollectionEntry> readVtkCollection(const std::filesystem::path& file);
+
+// `existing` with `added` merged in by time: an added entry replaces one of the same time (relative
+// tolerance 1e-12: both come from the same folder names), the result sorted by time. So a run over
+// some times (-latestTime) adds to the collection of earlier runs instead of replacing it.
+std::vector<VtkCollectionEntry> mergeVtkCollections(std::vector<VtkCollectionEntry> existing,
+                                                    const std::vector<VtkCollectionEntry>& added);
+
 } // namespace sph
