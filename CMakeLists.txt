@@ -17,6 +17,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(SLOSHSPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SLOSHSPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Empty by default: a build must run on any x86-64 (or other) machine it is copied to. Private to
+# sphModels, so nothing that links sloshSPH inherits it.
+set(SLOSHSPH_MARCH "" CACHE STRING "-march for the models library, e.g. x86-64-v2 or native (empty: none)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS program_options)
@@ -33,6 +36,15 @@ endif()
 
 add_subdirectory(libsrc)
 add_subdirectory(applications)
+
+# cmake --install build --prefix DIR: DIR/bin (applications), DIR/lib (the static libraries),
+# DIR/include/sloshSPH (every library header, flat as OpenFOAM's lnInclude), DIR/etc (RunFunctions,
+# bashrc, caseDicts; an installed application finds it as ../etc beside its bin/).
+include(GNUInstallDirs)
+install(TARGETS particleFields sphModels sphPostProcessing ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GLOB_RECURSE sloshsph_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libsrc/*.H)
+install(FILES ${sloshsph_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sloshSPH)
+install(DIRECTORY etc/ DESTINATION etc USE_SOURCE_PERMISSIONS)
 
 if(SLOSHSPH_BUILD_TESTS)
   enable_testing()

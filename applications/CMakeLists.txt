@@ -5,6 +5,7 @@ function(sloshsph_add_application name)
   file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
   add_executable(${name} ${app_sources})
   target_link_libraries(${name} PRIVATE particleFields ${APP_LIBS})
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 
 file(GLOB_RECURSE app_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*/CMakeLists.txt)

@@ -9,4 +9,4 @@ target_include_directories(sphModels PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/solver
   ${CMAKE_CURRENT_SOURCE_DIR}/energy)
 target_link_libraries(sphModels PUBLIC particleFields OpenMP::OpenMP_CXX)
-target_compile_options(sphModels PUBLIC $<$<CONFIG:Release>:-march=x86-64-v2>)
+target_compile_options(sphModels PRIVATE $<$<BOOL:${SLOSHSPH_MARCH}>:-march=${SLOSHSPH_MARCH}>)
