@@ -58,6 +58,21 @@ std::string formatCoordinate(double x)
 
 std::string axisName(int axis) { return std::string(1, "xyz"[axis]); }
 
+// Round-off in L/dx (1.61/0.0075 or 0.3/0.0075) must not lose or gain a lattice line.
+constexpr double spacingTolerance = 1e-6;
+
+bool isWholeNumberOfSpacings(double cells) { return std::abs(cells - std::round(cells)) <= spacingTolerance * cells; }
+
+// The whole spacings that fit in `cells`: the outermost node stays at least dx/2 inside.
+long wholeSpacings(double cells)
+{
+    return isWholeNumberOfSpacings(cells) ? std::lround(cells) : static_cast<long>(std::floor(cells));
+}
+
+// A region's extent along an axis, for its box or its bounding box.
+double regionLow(const FluidRegion& r, int a) { return r.shape == FluidRegion::Shape::box ? r.min[a] : r.centre[a] - r.radius; }
+double regionHigh(const FluidRegion& r, int a) { return r.shape == FluidRegion::Shape::box ? r.max[a] : r.centre[a] + r.radius; }
+
 // A fluid region must lie in the tank: the lattice fills only the tank, so the part outside would be
 // dropped without a word.
 void checkRegionInTank(const Dictionary& r, const FluidRegion& region, const Tank& tank)
@@ -65,8 +80,8 @@ void checkRegionInTank(const Dictionary& r, const FluidRegion& region, const Tan
     for (int a = 0; a < tank.dimension; ++a)
     {
         const double tolerance = regionTolerance * (tank.max[a] - tank.min[a]);
-        const double low = region.shape == FluidRegion::Shape::box ? region.min[a] : region.centre[a] - region.radius;
-        const double high = region.shape == FluidRegion::Shape::box ? region.max[a] : region.centre[a] + region.radius;
+        const double low = regionLow(region, a);
+        const double high = regionHigh(region, a);
         const bool lowOutside = low < tank.min[a] - tolerance;
         if (!lowOutside && !(high > tank.max[a] + tolerance)) continue;
         const std::string side = lowOutside ? "below the tank's min " + axisName(a) + " = " + formatCoordinate(tank.min[a])
@@ -107,12 +122,13 @@ BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
         throw IOError(dict.entry("dx").file, dict.entry("dx").line, "dx", tooMany);
     for (int a = 0; a < dim; ++a)
     {
+        if (spec.tank.side(a, false) != BoundaryType::periodic) continue;
+        // A periodic axis's images continue the lattice across the period only if it tiles it.
         const double cells = (spec.tank.max[a] - spec.tank.min[a]) / spec.tank.dx;
-        // The lattice must tile the tank: its walls sit half a spacing outside the outermost particles.
-        if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+        if (!isWholeNumberOfSpacings(cells))
         {
             throw IOError(dict.file(), dict.entry("dx").line, "dx",
-                          "the tank size in direction " + std::to_string(a) + " (" + std::to_string(cells)
+                          "the tank size in the periodic direction " + axisName(a) + " (" + std::to_string(cells)
                               + " spacings) must be a whole number of particle spacings");
         }
     }
@@ -159,6 +175,37 @@ BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
     return spec;
 }
 
+FluidLattice fluidLattice(const BlockParticlesSpec& spec)
+{
+    const Tank& tank = spec.tank;
+    if (const std::string tooMany = tooManyLatticeNodes(tank); !tooMany.empty()) throw std::invalid_argument(tooMany);
+    FluidLattice lattice;
+    lattice.origin = tank.min;
+    for (int a = 0; a < tank.dimension; ++a)
+    {
+        const double length = tank.max[a] - tank.min[a];
+        const double cells = length / tank.dx;
+        if (tank.side(a, false) == BoundaryType::periodic && !isWholeNumberOfSpacings(cells))
+        {
+            throw std::invalid_argument("the periodic direction " + axisName(a) + " is " + std::to_string(cells) +
+                                        " spacings long: expected a whole number");
+        }
+        const long n = wholeSpacings(cells);
+        lattice.count[static_cast<std::size_t>(a)] = n;
+        // Fluid against the max side only (a column at the right wall): start the lattice there, so
+        // that the spare fraction of a spacing lies at the side the fluid does not touch.
+        const double tolerance = regionTolerance * length;
+        bool touchesMin = false, touchesMax = false;
+        for (const FluidRegion& r : spec.regions)
+        {
+            touchesMin = touchesMin || regionLow(r, a) <= tank.min[a] + tolerance;
+            touchesMax = touchesMax || regionHigh(r, a) >= tank.max[a] - tolerance;
+        }
+        if (touchesMax && !touchesMin) lattice.origin[a] = tank.max[a] - static_cast<double>(n) * tank.dx;
+    }
+    return lattice;
+}
+
 BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const TransportProperties& transport,
                                        const vector& g)
 {
@@ -176,9 +223,8 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
             throw std::invalid_argument("hydrostatic initialisation needs gravity along one axis of the case");
         }
     }
-    if (const std::string tooMany = tooManyLatticeNodes(tank); !tooMany.empty()) throw std::invalid_argument(tooMany);
-    std::array<long, 3> n{1, 1, 1};
-    for (int a = 0; a < dim; ++a) n[static_cast<std::size_t>(a)] = std::lround((tank.max[a] - tank.min[a]) / dx);
+    const FluidLattice lattice = fluidLattice(spec);
+    const std::array<long, 3>& n = lattice.count;
 
     // Distance from a point to the nearest side wall (walls normal to a horizontal axis).
     auto sideWallDistance = [&](const vector& x) {
@@ -217,7 +263,7 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
         for (long j = 0; j < n[1]; ++j)
             for (long i = 0; i < n[0]; ++i)
             {
-                vector p = tank.min + dx * vector(i + 0.5, j + 0.5, dim == 3 ? k + 0.5 : 0.0);
+                vector p = lattice.origin + dx * vector(i + 0.5, j + 0.5, dim == 3 ? k + 0.5 : 0.0);
                 if (dim == 2) p[2] = 0;
                 for (std::size_t r = 0; r < spec.regions.size(); ++r)
                 {
@@ -254,7 +300,7 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
             std::array<long, 2> key{0, 0};
             int c = 0;
             for (int a = 0; a < dim; ++a)
-                if (a != up) key[static_cast<std::size_t>(c++)] = std::lround((q[a] - tank.min[a]) / dx - 0.5);
+                if (a != up) key[static_cast<std::size_t>(c++)] = std::lround((q[a] - lattice.origin[a]) / dx - 0.5);
             return key;
         };
         // Each particle feels the water above it up to the surface of its own run of filled nodes: a

@@ -7,14 +7,21 @@
 //              drop  { type circle; centre (0.05 0.15 0); radius 1 [cm]; } }   // sphere in 3D
 //   hydrostatic yes;   // p = rho0 |g| (local surface height - height), rho from the state equation
 //
-// Lattice nodes sit at tank.min + (i + 1/2) dx; a node belongs to the fluid if it lies in a region
-// (boxes half-open, so the particle count times dx^d is the box volume exactly).
+// Lattice nodes sit at origin + (i + 1/2) dx; a node belongs to the fluid if it lies in a region
+// (boxes half-open, so the particle count times dx^d is the box volume exactly when the box's faces
+// are lattice planes). The tank need not be a whole number of spacings: along each axis the lattice
+// starts half a spacing from the min side, or from the max side when the fluid touches only that one,
+// and the node nearest the other side is between dx/2 and 3 dx/2 from it. Never closer: a particle
+// at d from a wall has its mirror ghost 2 d away, and below d = dx/2 the two would be closer than the
+// lattice spacing (a repulsive kick at t = 0). Periodic axes must still tile, or the images across the
+// period would not continue the lattice.
 #pragma once
 
 #include "caseProperties.H"
 #include "dictionary.H"
 #include "particleSet.H"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -44,6 +51,17 @@ struct BlockParticlesSpec
 };
 
 BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict);
+
+// Where the lattice lies: nodes at origin + (i + 1/2) dx, i < count, along each axis.
+struct FluidLattice
+{
+    vector origin = vector::Zero();
+    std::array<long, 3> count{1, 1, 1};
+};
+
+// The lattice for the tank and its regions (see above). Throws std::invalid_argument if it has too
+// many nodes or a periodic axis is not a whole number of spacings.
+FluidLattice fluidLattice(const BlockParticlesSpec& spec);
 
 struct BlockParticlesResult
 {

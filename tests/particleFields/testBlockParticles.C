@@ -109,7 +109,7 @@ TEST(BlockParticles, HydrostaticDefaultsToYes)
 
 TEST(BlockParticles, ReadsUnits)
 {
-    // dx 5 [mm] is 0.005 m: the dictionary converts before the tiling check.
+    // dx 5 [mm] is 0.005 m: the dictionary converts units.
     const BlockParticlesSpec s = readSpec(dict2D("5 [mm]", "water { type box; min (0 0 0); max (0.1 0.05 0); }"));
     EXPECT_DOUBLE_EQ(s.tank.dx, 0.005);
 }
@@ -263,6 +263,144 @@ TEST(BlockParticles, OverlappingRegionsCountOnce)
         const std::pair<long, long> node(std::lround(x[0] / 0.005 - 0.5), std::lround(x[1] / 0.005 - 0.5));
         EXPECT_EQ(++seen[node], 1) << x.transpose();
     }
+}
+
+// -- a dx that does not divide the tank (walls where the dictionary puts them)
+
+namespace
+{
+// Lobovsky et al.'s tank, 1.61 m x 0.6 m, at dx = 7.5 mm: 214.67 spacings along x, 80 along y.
+std::string lobovskyTank(const std::string& regions)
+{
+    return "dimension 2;\ndx 7.5 [mm];\n"
+           "tank { min (0 0 0); max (1.61 0.6 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+           "regions { " + regions + " }\nhydrostatic no;\n";
+}
+
+struct Extent
+{
+    sph::vector lo = sph::vector::Constant(HUGE_VAL), hi = sph::vector::Constant(-HUGE_VAL);
+};
+
+Extent extentOf(const std::vector<sph::vector>& x)
+{
+    Extent e;
+    for (const auto& p : x)
+    {
+        e.lo = e.lo.cwiseMin(p);
+        e.hi = e.hi.cwiseMax(p);
+    }
+    return e;
+}
+
+double totalMass(const sph::ParticleSet& set)
+{
+    double m = 0;
+    for (double mi : set.scalarField("m")) m += mi;
+    return m;
+}
+
+// The nearest pair's distance, over a grid of cells dx wide (the sets here have thousands of particles).
+double nearestPairDistance(const std::vector<sph::vector>& x, double dx)
+{
+    std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+    auto cellOf = [&](const sph::vector& p) { return std::make_pair(std::lround(std::floor(p[0] / dx)), std::lround(std::floor(p[1] / dx))); };
+    for (std::size_t i = 0; i < x.size(); ++i) cells[cellOf(x[i])].push_back(i);
+    double nearest = HUGE_VAL;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        const auto [ci, cj] = cellOf(x[i]);
+        for (long di = -1; di <= 1; ++di)
+            for (long dj = -1; dj <= 1; ++dj)
+            {
+                const auto it = cells.find({ci + di, cj + dj});
+                if (it == cells.end()) continue;
+                for (std::size_t j : it->second)
+                    if (j != i) nearest = std::min(nearest, (x[i] - x[j]).norm());
+            }
+    }
+    return nearest;
+}
+} // namespace
+
+TEST(BlockParticles, DxNotDividingTheTankKeepsTheWallsAndTheSpacing)
+{
+    const double dx = 0.0075, Lx = 1.61, depth = 0.3, rho0 = water.rho0;
+    const BlockParticlesSpec s = readSpec(lobovskyTank("water { type box; min (0 0 0); max (1.61 0.3 0); }"));
+    EXPECT_EQ(s.tank.max, sph::vector(Lx, 0.6, 0));  // the walls stay where the dictionary puts them
+    const auto r = sph::generateParticles(s, water, gravity);
+    const auto& x = r.fluid.positions();
+    // floor(1.61 / 0.0075) = 214 columns; 0.3 / 0.0075 = 40 rows exactly.
+    ASSERT_EQ(x.size(), 214u * 40u);
+    EXPECT_NEAR(nearestPairDistance(x, dx), dx, 1e-12);
+    for (const auto& p : x) EXPECT_TRUE(onLattice(p, s.tank.min, dx, 2)) << p.transpose();
+
+    const Extent e = extentOf(x);
+    EXPECT_NEAR(e.lo[0], dx / 2, 1e-12);  // the lattice starts half a spacing from the wall it touches
+    EXPECT_NEAR(e.lo[1], dx / 2, 1e-12);
+    EXPECT_NEAR(e.hi[1], depth - dx / 2, 1e-12);
+    // The spare 0.67 spacing lies at the far wall: the last column 8.75 mm from it, never under dx/2,
+    // so that its mirror ghost is no closer than the lattice spacing.
+    const double farGap = Lx - e.hi[0];
+    EXPECT_NEAR(farGap, Lx - 213.5 * dx, 1e-12);
+    EXPECT_GE(farGap, dx / 2);
+    EXPECT_LT(farGap, 1.5 * dx);
+
+    // Mass: rho0 dx^2 per particle; short of rho0 Lx depth by the partial column at the far wall,
+    // less than one column (rho0 depth dx): 0.31 % here.
+    for (double m : r.fluid.scalarField("m")) EXPECT_DOUBLE_EQ(m, rho0 * dx * dx);
+    const double regionMass = rho0 * Lx * depth;
+    EXPECT_NEAR(totalMass(r.fluid), regionMass - rho0 * depth * (farGap - dx / 2), 1e-9 * regionMass);
+    EXPECT_NEAR(totalMass(r.fluid), regionMass, rho0 * depth * dx);
+}
+
+TEST(BlockParticles, DxNotDividingTheTankColumnAtTheMinWallIsExact)
+{
+    // The dam break's column, 0.6 m x 0.3 m: whole spacings, against the left wall and the floor.
+    const double dx = 0.0075, rho0 = water.rho0;
+    const auto r = sph::generateParticles(readSpec(lobovskyTank("column { type box; min (0 0 0); max (0.6 0.3 0); }")),
+                                          water, gravity);
+    ASSERT_EQ(r.fluid.size(), 80u * 40u);
+    const Extent e = extentOf(r.fluid.positions());
+    EXPECT_NEAR(e.lo[0], dx / 2, 1e-12);
+    EXPECT_NEAR(e.hi[0], 0.6 - dx / 2, 1e-12);
+    EXPECT_NEAR(e.lo[1], dx / 2, 1e-12);
+    EXPECT_NEAR(e.hi[1], 0.3 - dx / 2, 1e-12);
+    EXPECT_NEAR(totalMass(r.fluid), rho0 * 0.6 * 0.3, 1e-12 * rho0);
+}
+
+TEST(BlockParticles, DxNotDividingTheTankColumnAtTheMaxWallStartsThere)
+{
+    // A column against the right wall only: the lattice starts half a spacing from that wall, and the
+    // column's volume is again exact.
+    const double dx = 0.0075, rho0 = water.rho0, Lx = 1.61;
+    const BlockParticlesSpec s = readSpec(lobovskyTank("column { type box; min (1.01 0 0); max (1.61 0.3 0); }"));
+    const sph::FluidLattice lattice = sph::fluidLattice(s);
+    EXPECT_EQ(lattice.count[0], 214);
+    EXPECT_NEAR(lattice.origin[0], Lx - 214 * dx, 1e-12);
+    EXPECT_EQ(lattice.origin[1], 0.0);
+    const auto r = sph::generateParticles(s, water, gravity);
+    ASSERT_EQ(r.fluid.size(), 80u * 40u);
+    const Extent e = extentOf(r.fluid.positions());
+    EXPECT_NEAR(e.hi[0], Lx - dx / 2, 1e-12);
+    EXPECT_NEAR(e.lo[0], 1.01 + dx / 2, 1e-12);
+    EXPECT_NEAR(nearestPairDistance(r.fluid.positions(), dx), dx, 1e-12);
+    EXPECT_NEAR(totalMass(r.fluid), rho0 * 0.6 * 0.3, 1e-12 * rho0);
+}
+
+TEST(BlockParticles, DxNotDividingTheTankIn3D)
+{
+    // 3D: 0.1 / 0.03 = 3.33 spacings along x, 0.08 / 0.03 = 2.67 along y; the fluid fills the tank.
+    const std::string text =
+        "dimension 3;\ndx 0.03;\n"
+        "tank { min (0 0 0); max (0.1 0.08 0.06); boundary { xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.1 0.08 0.06); } }\nhydrostatic no;\n";
+    const auto r = sph::generateParticles(readSpec(text), water, sph::vector(0, 0, -9.81));
+    ASSERT_EQ(r.fluid.size(), 3u * 2u * 2u);
+    const Extent e = extentOf(r.fluid.positions());
+    EXPECT_GE(0.1 - e.hi[0], 0.015 - 1e-12);
+    EXPECT_GE(0.08 - e.hi[1], 0.015 - 1e-12);
+    EXPECT_NEAR(0.06 - e.hi[2], 0.015, 1e-12);
 }
 
 // -- the meniscus
@@ -429,14 +567,19 @@ TEST(BlockParticles, HydrostaticNeedsGravityAlongAnAxis)
 
 // -- input errors
 
-TEST(BlockParticlesErrors, DxNotTilingTheTank)
+TEST(BlockParticlesErrors, DxNotTilingAPeriodicDirection)
 {
-    const std::string text = dict2D("0.003", "water { type box; min (0 0 0); max (0.1 0.05 0); }");
+    // Periodic images continue the lattice only when it tiles the period; walls need no such thing.
+    const std::string text =
+        "dimension 2;\ndx 0.003;\n"
+        "tank { min (0 0 0); max (0.1 0.1 0); boundary { xMin periodic; xMax periodic; yMin wall; yMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\n";
     const IOError e = expectIOError([&] { readSpec(text); });
     EXPECT_EQ(e.keyword(), "dx");
     EXPECT_EQ(e.line(), lineOf(text, "dx 0.003"));
     EXPECT_EQ(e.file(), "blockParticlesDict");
     EXPECT_TRUE(contains(e.what(), "whole number")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "periodic direction x")) << e.what();
 }
 
 TEST(BlockParticlesErrors, NonPositiveDx)
