@@ -35,7 +35,7 @@ endif()
 
 # Suites that run the applications need them built first.
 foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticles" "testApplications:sphDictionary"
-             "testApplications:sphFlow" "testSolver:sphFlow" "testApplications:energyBudget")
+             "testApplications:sphFlow" "testApplications:setParticleFields" "testSolver:sphFlow" "testApplications:energyBudget")
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 suite)
   list(GET parts 1 app)
