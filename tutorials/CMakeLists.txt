@@ -4,6 +4,7 @@ set(sloshsph_tutorials
   hydrostaticTank
   slowdHeave
   damBreak
+  standingWave
 )
 
 # The tree holding etc/RunFunctions and platforms/bin, which the copied cases cannot find by path.
