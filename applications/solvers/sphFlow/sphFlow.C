@@ -15,6 +15,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -171,6 +172,16 @@ public:
                       << control_.writeOptions.precision << ": restarts from ascii time folders are exact only at "
                          "writePrecision 17 (or use writeFormat binary)\n";
         solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);
+        if (settings.schemes.walls.model == WallCondition::Model::fixedParticles)
+        {
+            // The wall particles are the start folder's set `walls`, fixed in the tank's frame.
+            const auto walls = std::find_if(start_.carriedSets.begin(), start_.carriedSets.end(),
+                                            [](const ParticleSet& p) { return p.name() == "walls"; });
+            if (walls == start_.carriedSets.end())
+                throw IOError((caseDir / start_.name).string(), 0, "walls",
+                              "system/sphSchemes' walls use model fixedParticles, and the start folder has no particle set 'walls'");
+            solver_->setWallParticles(*walls);
+        }
         solver_->works() = start_.works;
 
         std::cout << "Dimension " << D << ", " << solver_->size() << " particles, rho0 = " << settings.transport.rho0

@@ -121,6 +121,17 @@ FlowSolver<D>::FlowSolver(const FlowSettings& settings, const ParticleSet& fluid
 }
 
 template<int D>
+void FlowSolver<D>::setWallParticles(const ParticleSet& walls)
+{
+    if (settings_.schemes.walls.model != WallCondition::Model::fixedParticles)
+        throw std::invalid_argument("wall particles given, but sphSchemes' walls use mirror ghosts (model fixedParticles)");
+    wallX_.clear();
+    for (const vector& x : walls.positions()) wallX_.push_back(toDim<Vec>(x));
+    wallVolume_ = std::pow(settings_.tank.dx, D);
+    wallMass_ = settings_.transport.rho0 * wallVolume_;
+}
+
+template<int D>
 typename FlowSolver<D>::Vec FlowSolver<D>::wallOffset(double t) const
 {
     if (settings_.motion.frame == Frame::tank) return Vec::Zero();
@@ -208,8 +219,9 @@ void FlowSolver<D>::buildSources(const State& s, double t)
         }
     }
     nImagesEnd_ = xs_.size();
+    const bool fixedParticles = settings_.schemes.walls.model == WallCondition::Model::fixedParticles;
 
-    for (int a = 0; a < D; ++a)
+    for (int a = 0; a < D && !fixedParticles; ++a)
     {
         const std::size_t existing = xs_.size();
         for (int upper = 0; upper < 2; ++upper)
@@ -239,6 +251,65 @@ void FlowSolver<D>::buildSources(const State& s, double t)
         rhos_[g] = rho0 + ps_[g] / (c0 * c0);
         Vs_[g] = m_[k] / rhos_[g];
         if (noSlip) uvs_[g] = 2 * Uw - s.u[k];
+    }
+    if (fixedParticles)
+    {
+        // The wall particles, where the tank is now; their pressure and velocities are extrapolated
+        // from the fluid once the neighbour lists exist (extrapolateWallParticles).
+        firstWall_ = xs_.size();
+        for (std::size_t w = 0; w < wallX_.size(); ++w)
+        {
+            xs_.push_back(wallX_[w] + offset);
+            us_.push_back(Uw);  // the continuity velocity: the wall's own (Adami et al. 2012)
+            uvs_.push_back(Uw);
+            rhos_.push_back(rho0);
+            ps_.push_back(0);
+            Vs_.push_back(wallVolume_);
+            parent_.push_back(-1);
+            reflect_.push_back(0);
+        }
+    }
+    else firstWall_ = xs_.size();
+}
+
+// Fixed wall particles (Adami, Hu & Adams 2012, eqs. 27-28): the pressure a Shepard sum of the fluid's,
+// corrected hydrostatically for the force per unit mass the walls feel (g - a_w), the velocity for the
+// viscous term 2 U_w - u~ (no slip) or u~ (free slip), with u~ the Shepard sum of the fluid's; density
+// from the state equation. A wall particle with no fluid in reach keeps p = 0, rho = rho0.
+template<int D>
+void FlowSolver<D>::extrapolateWallParticles(double t)
+{
+    const std::size_t S = xs_.size();
+    if (firstWall_ == S) return;
+    const double rho0 = settings_.transport.rho0, c0 = settings_.transport.c0;
+    const Vec fWall = wallFrameForce(t), Uw = wallVelocity(t);
+    const bool noSlip = settings_.schemes.walls.type == WallCondition::Type::noSlip;
+#pragma omp parallel for schedule(static)
+    for (std::size_t w = firstWall_; w < S; ++w)
+    {
+        double sumW = 0, sumP = 0;
+        Vec sumRhoR = Vec::Zero(), sumU = Vec::Zero();
+        for (std::size_t q = wallNbrStart_[w - firstWall_]; q < wallNbrStart_[w - firstWall_ + 1]; ++q)
+        {
+            const std::size_t f = static_cast<std::size_t>(wallNbrIndex_[q]);
+            const Vec r = xs_[w] - xs_[f];
+            const double W = kernel_.W(r.norm());
+            sumW += W;
+            sumP += ps_[f] * W;
+            sumRhoR += rhos_[f] * W * r;
+            sumU += us_[f] * W;
+        }
+        double p = 0;
+        Vec uTilde = Uw;
+        if (sumW > 0)
+        {
+            p = (sumP + fWall.dot(sumRhoR)) / sumW;
+            uTilde = sumU / sumW;
+        }
+        ps_[w] = p;
+        rhos_[w] = rho0 + p / (c0 * c0);
+        Vs_[w] = wallMass_ / rhos_[w];
+        uvs_[w] = noSlip ? Vec(2 * Uw - uTilde) : uTilde;
     }
 }
 
@@ -322,6 +393,25 @@ void FlowSolver<D>::buildNeighbourLists()
     {
         std::size_t q = nbrStart_[i];
         forNeighbours(i, [&](int k) { nbrIndex_[q++] = k; });
+    }
+
+    // Fixed wall particles gather from the fluid and its images only.
+    const std::size_t nWall = S - firstWall_;
+    wallNbrStart_.assign(nWall + 1, 0);
+    if (nWall == 0) return;
+    for (std::size_t w = 0; w < nWall; ++w)
+    {
+        std::size_t count = 0;
+        forNeighbours(firstWall_ + w, [&](int k) { count += static_cast<std::size_t>(k) < nImagesEnd_; });
+        wallNbrStart_[w + 1] = wallNbrStart_[w] + count;
+    }
+    wallNbrIndex_.resize(wallNbrStart_[nWall]);
+    for (std::size_t w = 0; w < nWall; ++w)
+    {
+        std::size_t q = wallNbrStart_[w];
+        forNeighbours(firstWall_ + w, [&](int k) {
+            if (static_cast<std::size_t>(k) < nImagesEnd_) wallNbrIndex_[q++] = k;
+        });
     }
 }
 
@@ -446,7 +536,8 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
             if (surfaceOnly_[i]) continue;
             for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
-                if (surfaceOnly_[static_cast<std::size_t>(parent_[nbrIndex_[q]])]) { flag_[i] = SurfaceFlag::band; break; }
+                const int parent = parent_[nbrIndex_[q]];  // -1: a fixed wall particle, never a surface
+                if (parent >= 0 && surfaceOnly_[static_cast<std::size_t>(parent)]) { flag_[i] = SurfaceFlag::band; break; }
             }
         }
     }
@@ -487,6 +578,16 @@ void FlowSolver<D>::updateSourceAuxiliaries(double t)
     nuDs_.resize(S);
     for (std::size_t k = 0; k < S; ++k)
     {
+        if (parent_[k] < 0)
+        {
+            // A fixed wall particle: it does not shift, its density field is the hydrostatic one, and
+            // it carries no eddy viscosity or diffusivity (their harmonic means vanish at the wall).
+            dus_[k] = Vec::Zero();
+            gradRhos_[k] = hydrostaticGradient;
+            nuTs_[k] = 0;
+            nuDs_[k] = 0;
+            continue;
+        }
         const std::size_t pk = static_cast<std::size_t>(parent_[k]);
         Vec du = du_[pk], g = gradRho_[pk];
         for (int a = 0; a < D; ++a)
@@ -727,6 +828,7 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
     }
     buildSources(s, t);
     buildNeighbourLists();
+    extrapolateWallParticles(t);
     renormalisationPass(s);
     if (settings_.schemes.freeSurface.enabled() || settings_.schemes.particleShifting.enabled()) freeSurfacePass(s);
     updateSourceAuxiliaries(t);

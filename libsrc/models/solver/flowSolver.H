@@ -87,6 +87,11 @@ public:
 
     FlowSolver(const FlowSettings& settings, const ParticleSet& fluid);
 
+    // The fixed wall particles (walls { model fixedParticles; }): positions in the tank's frame, each of
+    // mass rho0 dx^D. Throws std::invalid_argument when the schemes use mirror ghosts.
+    void setWallParticles(const ParticleSet& walls);
+    std::size_t wallParticleCount() const { return wallX_.size(); }
+
     const FlowSettings& settings() const { return settings_; }
     void setTimeStepControls(const TimeStepControls& c) { settings_.timeStep = c; }
     std::size_t size() const { return m_.size(); }
@@ -199,6 +204,11 @@ private:
     std::vector<int> parent_;
     std::vector<std::uint8_t> reflect_;  // bit a: mirrored across a wall normal to axis a
     std::size_t nImagesEnd_ = 0;         // sources before this index are fluid or images
+    std::size_t firstWall_ = 0;          // fixed wall particles from here to the end of the sources
+    std::vector<Vec> wallX_;             // their positions in the tank's frame
+    double wallMass_ = 0, wallVolume_ = 0;
+    std::vector<std::size_t> wallNbrStart_;  // CSR: each wall particle's fluid (and image) neighbours
+    std::vector<int> wallNbrIndex_;
     // Neighbour lists (CSR over the fluid targets).
     std::vector<std::size_t> nbrStart_;
     std::vector<int> nbrIndex_;
@@ -214,6 +224,7 @@ private:
 
     void buildSources(const State& s, double t);
     void buildNeighbourLists();
+    void extrapolateWallParticles(double t);
     void renormalisationPass(const State& s);
     void freeSurfacePass(const State& s);
     void updateSourceAuxiliaries(double t);

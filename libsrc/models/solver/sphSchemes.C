@@ -34,6 +34,9 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
     const Dictionary& walls = d.subDict("walls");
     s.walls.type = walls.getWordFrom("type", {"freeSlip", "noSlip"}) == "freeSlip" ? WallCondition::Type::freeSlip
                                                                                   : WallCondition::Type::noSlip;
+    s.walls.model = walls.getWordFromOr("model", {"mirrorGhosts", "fixedParticles"}, "mirrorGhosts") == "mirrorGhosts"
+                        ? WallCondition::Model::mirrorGhosts
+                        : WallCondition::Model::fixedParticles;
     d.found("scheme");  // the preset's name, informative
     // Any other sub-dictionary whose type is a registered run-time term is one more term; built here once
     // to check its keywords (the solver builds it again for its dimension).
@@ -107,7 +110,8 @@ std::string SphSchemes::summary() const
     os << "\n    particleShifting  "
        << (particleShifting.enabled() ? "deltaPlus, Uref = " + std::to_string(particleShifting.Uref) : std::string("none")) << "\n"
        << "    freeSurface       " << (freeSurface.enabled() ? "marrone" : "none") << "\n"
-       << "    walls             " << (walls.type == WallCondition::Type::freeSlip ? "freeSlip" : "noSlip") << " mirror ghosts\n";
+       << "    walls             " << (walls.type == WallCondition::Type::freeSlip ? "freeSlip" : "noSlip")
+       << (walls.model == WallCondition::Model::mirrorGhosts ? " mirror ghosts" : " fixed wall particles") << "\n";
     for (const auto& [name, dict] : runtimeTerms)
     {
         const std::string type = dict.getWord("type");

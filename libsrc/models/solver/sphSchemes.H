@@ -31,10 +31,18 @@
 namespace sph
 {
 
+// walls { type freeSlip | noSlip; model mirrorGhosts | fixedParticles; }
+//   mirrorGhosts    the tank box's sides mirror the fluid (Colagrossi & Landrini 2003; the default, the
+//                   model every result so far was measured with)
+//   fixedParticles  layers of wall particles (the start folder's set `walls`) whose pressure and
+//                   velocity are extrapolated from the fluid each stage (Adami, Hu & Adams 2012, JCP 231,
+//                   eqs. 22-28): any tank shape, not only the box
 struct WallCondition
 {
     enum class Type { freeSlip, noSlip };
+    enum class Model { mirrorGhosts, fixedParticles };
     Type type = Type::freeSlip;
+    Model model = Model::mirrorGhosts;
 };
 
 struct SphSchemes

@@ -1,0 +1,127 @@
+// Fixed wall particles (walls { model fixedParticles; }, Adami, Hu & Adams 2012): a still box tank
+// stays still with the hydrostatic pressure, as with mirror ghosts. (A circular tank does not yet:
+// doc/architecture.md, "Boundary models", has the measurements.)
+#include "solverTestCases.H"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace
+{
+
+using namespace sph;
+using sph::testing::boxTank;
+using sph::testing::makeSettings;
+using sph::testing::presetText;
+
+constexpr double rho0 = 1000, g = 9.81, nu = 1e-6;
+
+struct StillResult
+{
+    double maxSpeed;       // |u|max at the end over sqrt(g H)
+    double bottomPressure; // fitted p at the bottom over rho g H, averaged over the last fifth
+};
+
+// Fluid on the lattice (i + 1/2) dx inside `inside`, below the level yS, hydrostatic.
+ParticleSet stillFluid(double dx, double c0, double yS, const vector& lo, const vector& hi,
+                       const std::function<bool(const vector&)>& inside)
+{
+    ParticleSet f("fluid");
+    long id = 0;
+    for (double y = lo[1] + 0.5 * dx; y < hi[1]; y += dx)
+        for (double x = lo[0] + 0.5 * dx; x < hi[0]; x += dx)
+        {
+            const vector p(x, y, 0);
+            if (y > yS || !inside(p)) continue;
+            const double pr = rho0 * g * (yS - y);
+            const double rho = rho0 + pr / (c0 * c0);
+            f.positions().push_back(p);
+            f.vectorField("U").push_back(vector::Zero());
+            f.scalarField("rho").push_back(rho);
+            f.scalarField("p").push_back(pr);
+            f.scalarField("m").push_back(rho * dx * dx);
+            f.labelField("id").push_back(id++);
+        }
+    return f;
+}
+
+// `settle`: a lattice cut by a curved wall is not at equilibrium (gaps of up to a spacing along the
+// wall); for that long the velocities are damped (u *= 0.98 a step, as a settling stage: the usual
+// practice for SPH wall particles without a packing algorithm), then the tank runs free for endTime.
+StillResult runStill(const Tank& tank, const ParticleSet& fluid, const ParticleSet& walls, double c0, double yBottom,
+                     double yS, double endTime, double settle = 0, const std::string& preset = "deltaSPH")
+{
+    const std::string schemes =
+        presetText(preset, std::string("walls { model fixedParticles; }") + (preset == "deltaALESPH" ? " particleShifting { Uref 1; }" : ""));
+    FlowSolver<2> solver(makeSettings(tank, schemes, rho0, nu, c0, vector(0, -g, 0)), fluid);
+    solver.setWallParticles(walls);
+    const double H = yS - yBottom;
+    double t = 0, pSum = 0;
+    long pCount = 0;
+    while (t < settle - 1e-12)
+    {
+        t += solver.step(t, settle - t);
+        for (auto& u : solver.state().u) u *= 0.98;
+    }
+    endTime += settle;
+    while (t < endTime - 1e-12)
+    {
+        t += solver.step(t, endTime - t);
+        if (t < settle + 0.8 * (endTime - settle)) continue;
+        // Least-squares p = a + b y over the particles more than 2 dx below the surface.
+        Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+        Eigen::Vector2d b = Eigen::Vector2d::Zero();
+        const ParticleSet set = solver.toParticleSet();
+        for (std::size_t i = 0; i < set.size(); ++i)
+        {
+            const double y = set.positions()[i][1];
+            if (y > yS - 2 * tank.dx) continue;
+            const Eigen::Vector2d row(1.0, y);
+            A += row * row.transpose();
+            b += row * set.scalarField("p")[i];
+        }
+        const Eigen::Vector2d ab = A.ldlt().solve(b);
+        pSum += ab[0] + ab[1] * yBottom;
+        ++pCount;
+    }
+    StillResult r{solver.diagnostics().UMax / std::sqrt(g * H), pSum / pCount / (rho0 * g * H)};
+    {
+        const ParticleSet set = solver.toParticleSet();
+        double s2 = 0;
+        std::size_t imax = 0;
+        for (std::size_t i = 0; i < set.size(); ++i)
+        {
+            s2 += set.vectorField("U")[i].squaredNorm();
+            if (set.vectorField("U")[i].norm() > set.vectorField("U")[imax].norm()) imax = i;
+        }
+        std::cout << "rms speed/sqrt(gH) " << std::sqrt(s2 / set.size()) / std::sqrt(g * H) << ", fastest at ("
+                  << set.positions()[imax].transpose() << ")\n";
+    }
+    std::cout << solver.size() << " fluid and " << solver.wallParticleCount() << " wall particles: |u|max/sqrt(gH) = "
+              << r.maxSpeed << ", bottom p/(rho g H) = " << r.bottomPressure << "\n";
+    return r;
+}
+
+TEST(WallParticles, StillBoxTank)
+{
+    // The hydrostatic tank of testHydrostatic (H = 0.1, dx = 0.005, width 0.2, c0 = 15) with 4 layers
+    // of wall particles instead of mirror ghosts.
+    const double H = 0.1, dx = 0.005, W = 0.2, c0 = 15;
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(W, 1.5 * H, 0), BoundaryType::wall);
+    const ParticleSet fluid = stillFluid(dx, c0, H, vector::Zero(), vector(W, H, 0), [](const vector&) { return true; });
+    ParticleSet walls("walls");
+    for (double y = -3.5 * dx; y < 1.5 * H; y += dx)
+        for (double x = -3.5 * dx; x < W + 4 * dx; x += dx)
+            if (x < 0 || x > W || y < 0) walls.positions().push_back(vector(x, y, 0));
+    const StillResult r = runStill(tank, fluid, walls, c0, 0.0, H, 0.5);
+    // The mirror ghosts' bounds for this tank (testHydrostatic: spurious velocities under 1 % of
+    // sqrt(gH), the bottom pressure within 1 %); measured 7e-3 and +0.4 %. The 1e-3 is not met
+    // by either model at this resolution.
+    EXPECT_LT(r.maxSpeed, 1e-2);
+    EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
+}
+
+} // namespace
