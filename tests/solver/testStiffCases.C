@@ -1,0 +1,376 @@
+// The stiff and extreme matrix (issue 10), at sizes ctest can afford: each case a few seconds of CPU
+// at most, coarse particles and short times. doc/robustness.md lists the measured outcomes; rerun with
+//     build/tests/testSolver --gtest_filter='StiffCase*'
+//
+// Every deltaALESPH case checks, over the whole run:
+//   - no FlowFailure (no NaN/Inf, no non-positive density, no particle out of the tank);
+//   - the step: dt <= lastStableDeltaT() at every step (up to the documented millionth by which
+//     step() stretches a step onto an end or write time);
+//   - the energy residual -Wext + dE - sum(W) under a bound, as a fraction of the case's energy scale
+//     (the largest of |Wext|, EK and |EP - EP0| over the run: the energy put in or set in motion);
+//   - the particle disorder: the nearest-neighbour distance of every fluid particle, sampled every few
+//     steps; the indicator is the largest fraction of particles whose nearest neighbour is closer than
+//     dx/2 (on a lattice 0; pairing/clumping drives it up, as testTensileInstability.C measures), and
+//     the smallest nearest distance over dx is printed and bounded too.
+// standardSPH runs where it is known to fail (tension under a downward-accelerating tank): the failure
+// must be detected and named, either by a FlowFailure message or by the disorder indicator.
+#include "energyFunctionObject.H"
+#include "solverTestCases.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <iostream>
+#include <string>
+
+namespace
+{
+
+using namespace sph;
+using sph::testing::boxTank;
+using sph::testing::latticeFluid;
+using sph::testing::makeSettings;
+using sph::testing::presetText;
+
+constexpr double g = 9.81, rho0 = 1000;
+const vector gravity(0, -g, 0);
+
+struct CaseResult
+{
+    long steps = 0;
+    double reached = 0;            // the time the run got to
+    double cpu = 0;                // CPU seconds (printed, never asserted)
+    std::string failure;           // the FlowFailure's message, empty when none
+    long dtViolations = 0;         // steps with dt > lastStableDeltaT() (1 + 1e-6)
+    double maxResidual = 0;        // max |residual| over the run
+    double energyScale = 0;        // max of |Wext|, EK, |EP - EP0| (and the case's floor)
+    double maxPairedFraction = 0;  // largest fraction of particles with a neighbour closer than dx/2
+    double minNearest = HUGE_VAL;  // smallest nearest-neighbour distance, in dx
+    double minDtOverAcoustic = HUGE_VAL;  // the smallest step over the acoustic limit maxCFL h/c0
+    std::string minDtLimit = "acoustic";  // the limit that set that smallest step
+    double minDtTime = 0;
+    double pMin = HUGE_VAL;
+    long reflections = 0;          // wall fix-ups (FlowSolver::reflectAtWalls)
+    double relResidual() const { return maxResidual / energyScale; }
+};
+
+// The disorder indicator of a state: the fraction of particles whose nearest neighbour is closer than
+// dx/2, and the smallest nearest distance, in dx (brute force: the cases have at most a few hundred).
+template<int D>
+void disorder(const FlowSolver<D>& solver, double dx, double& paired, double& nearest)
+{
+    const auto& x = solver.state().x;
+    const std::size_t N = x.size();
+    long count = 0;
+    nearest = HUGE_VAL;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        double d2 = HUGE_VAL;
+        for (std::size_t j = 0; j < N; ++j)
+            if (j != i) d2 = std::min(d2, (x[i] - x[j]).squaredNorm());
+        const double d = std::sqrt(d2) / dx;
+        nearest = std::min(nearest, d);
+        if (d < 0.5) ++count;
+    }
+    paired = static_cast<double>(count) / static_cast<double>(N);
+}
+
+template<int D>
+EnergyState energyOf(const FlowSolver<D>& s)
+{
+    const auto e = s.energies();
+    return EnergyState{e.EK, e.EP, e.EC};
+}
+
+// Runs to endTime (or to a FlowFailure), checking the step and sampling the residual every step and
+// the disorder every `sampleEvery` steps and at the end.
+template<int D>
+CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, double energyFloor = 0, int sampleEvery = 10)
+{
+    CaseResult r;
+    const double dx = solver.settings().tank.dx;
+    const double acoustic = solver.settings().timeStep.maxCFL * solver.settings().schemes.h / solver.settings().transport.c0;
+    const EnergyState E0 = energyOf(solver);
+    r.energyScale = energyFloor;
+    const std::clock_t start = std::clock();
+    double t = 0;
+    try
+    {
+        while (t < endTime - 1e-12)
+        {
+            const double dt = solver.step(t, endTime - t);
+            t += dt;
+            ++r.steps;
+            // The documented stretch: a limit within a millionth of dtMax takes dtMax (flowSolver.H).
+            if (!(dt > 0) || dt > solver.lastStableDeltaT() * (1 + 1e-6)) ++r.dtViolations;
+            if (solver.lastStableDeltaT() / acoustic < r.minDtOverAcoustic)
+            {
+                r.minDtOverAcoustic = solver.lastStableDeltaT() / acoustic;
+                r.minDtLimit = FlowSolver<D>::limitName(solver.lastBindingLimit());
+                r.minDtTime = t;
+            }
+            const EnergyState E = energyOf(solver);
+            r.maxResidual = std::max(r.maxResidual, std::abs(EnergyFunctionObject::residual(E, E0, solver.works())));
+            r.energyScale = std::max({r.energyScale, std::abs(solver.works()[int(Channel::external)]), E.EK, std::abs(E.EP - E0.EP)});
+            r.pMin = std::min(r.pMin, solver.diagnostics().pMin);
+            if (r.steps % sampleEvery == 0)
+            {
+                double paired, nearest;
+                disorder(solver, dx, paired, nearest);
+                r.maxPairedFraction = std::max(r.maxPairedFraction, paired);
+                r.minNearest = std::min(r.minNearest, nearest);
+            }
+        }
+    }
+    catch (const FlowFailure& e)
+    {
+        r.failure = e.what();
+    }
+    double paired, nearest;
+    disorder(solver, dx, paired, nearest);
+    r.maxPairedFraction = std::max(r.maxPairedFraction, paired);
+    r.minNearest = std::min(r.minNearest, nearest);
+    r.reached = t;
+    r.reflections = solver.diagnostics().wallReflections;
+    r.cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    std::cout << "[" << name << "] N " << solver.size() << ", " << r.steps << " steps to t = " << r.reached << ", cpu "
+              << r.cpu << " s; residual " << r.maxResidual << " of scale " << r.energyScale << " = " << r.relResidual()
+              << "; paired fraction " << r.maxPairedFraction << ", min nearest " << r.minNearest << " dx; min dt/acoustic "
+              << r.minDtOverAcoustic << " (" << r.minDtLimit << ", t = " << r.minDtTime << "); pMin " << r.pMin << "; dt violations " << r.dtViolations << "; wall fix-ups "
+              << r.reflections << (r.failure.empty() ? std::string() : "; FAILURE: " + r.failure) << "\n";
+    return r;
+}
+
+// What every deltaALESPH case must show. `residualBound` is the case's, with its reason at the call.
+void expectSound(const CaseResult& r, double endTime, double residualBound, double pairedBound = 0.01, double nearestBound = 0.3)
+{
+    EXPECT_TRUE(r.failure.empty()) << r.failure;
+    EXPECT_NEAR(r.reached, endTime, 1e-9);
+    EXPECT_EQ(r.dtViolations, 0);
+    EXPECT_LT(r.relResidual(), residualBound);
+    // A hundredth of the particles paired is the threshold of testTensileInstability.C for an intact
+    // lattice; a nearest neighbour closer than 0.3 dx is a clump no healthy flow makes.
+    EXPECT_LT(r.maxPairedFraction, pairedBound);
+    EXPECT_GT(r.minNearest, nearestBound);
+}
+
+// standardSPH in tension: its known failure (pairing, "numerical cavitation") must be visible, either
+// as a FlowFailure naming the cause or as the disorder indicator over a tenth (testTensileInstability's
+// threshold for a visibly broken lattice); a run that ends with an ordered lattice and no message would
+// be the silent wrong answer this guards against... or a sign that the case no longer has tension.
+void expectFailureNamed(const CaseResult& r)
+{
+    EXPECT_EQ(r.dtViolations, 0);
+    const bool named = !r.failure.empty() || r.maxPairedFraction > 0.1;
+    EXPECT_TRUE(named) << "standardSPH ended ordered (paired " << r.maxPairedFraction << ") with no failure";
+    if (!r.failure.empty())
+    {
+        const bool cause = r.failure.find("NaN") != std::string::npos || r.failure.find("density") != std::string::npos
+                           || r.failure.find("left the domain") != std::string::npos
+                           || r.failure.find("far outside") != std::string::npos;
+        EXPECT_TRUE(cause) << r.failure;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Heave: the SLOWD law a(t) = a0 exp(-2 t) cos(2 pi 6 t) along y, tank frame, water 0.05 m deep in a
+// 0.1 x 0.2 m tank at H/dx = 10: the upward stage (water pressed to the floor at up to
+// a0) and the first downward stage, where the tank accelerates down at up to 0.85 a0 and the floor
+// holds the water in tension. c0 = 40 m/s as the flagship's tests (Ma under 0.1 relative to the tank).
+template<int D>
+FlowSolver<D> heave(double a0, const std::string& schemes, double c0 = 40, double dx = 0.005)
+{
+    const double L = D == 3 ? 0.06 : 0.1, H = D == 3 ? 0.03 : 0.05;
+    BlockParticlesSpec spec;
+    spec.tank = boxTank(D, dx, vector::Zero(), vector(L, 2 * L, D == 3 ? L : 0.0), BoundaryType::wall);
+    FluidRegion water;
+    water.name = "water";
+    water.max = vector(L, H, D == 3 ? L : 0.0);
+    // The flagship's wall meniscus (2 mm high, 3 mm wide at dx = 2.5 mm) scaled with dx: the seed that
+    // breaks the lattice's symmetry, without which a perfect lattice under uniform tension stays put.
+    water.meniscusHeight = 0.8 * dx;
+    water.meniscusWidth = 1.2 * dx;
+    spec.regions.push_back(water);
+    spec.hydrostatic = true;
+    TransportProperties tp;
+    tp.rho0 = rho0;
+    tp.c0 = c0;
+    const ParticleSet fluid = generateParticles(spec, tp, gravity - a0 * vector::UnitY()).fluid;
+    FlowSettings settings = makeSettings(spec.tank, schemes, rho0, 1e-6, c0, gravity);
+    settings.motion.motion = TankMotion::slowdHeave(a0, -2, 2 * M_PI * 6, vector::UnitY());
+    return FlowSolver<D>(settings, fluid);
+}
+
+// Uref of the shifting law: the tank's peak velocity a0/omega, as the heave tests' Uref 4 at 6 g.
+std::string aleSchemes(double Uref)
+{
+    return presetText("deltaALESPH", "particleShifting { Uref " + std::to_string(Uref) + "; }");
+}
+
+TEST(StiffCase, Heave10g)
+{
+    // To t = 0.07 s, into the downward stage (tension from t = 0.042 s): later the density
+    // diffusion's limit takes the step to a few percent of the acoustic one and the case costs seconds.
+    const double a0 = 10 * g, endTime = 0.07;
+    FlowSolver<2> ale = heave<2>(a0, aleSchemes(a0 / (2 * M_PI * 6)));
+    const CaseResult r = run(ale, endTime, "heave 10 g deltaALESPH");
+    // Residual bound 1e-3 of the work put in: the issue's bound and testEnergyBudget's for 6 g
+    // (measured 1e-4).
+    expectSound(r, endTime, 1e-3);
+    EXPECT_LT(r.pMin, -1000);  // the tension is really there (about rho0 (4.5 g) H = 2.2 kPa at 0.07 s)
+
+    // standardSPH at 10 g and H/dx = 10 is printed, not asserted: to t = 0.1 s it pairs only 2 % of
+    // its particles (measured), under the 10 % that names a broken lattice; it is not caught here
+    // (doc/robustness.md). 20 g below is where the indicator names its failure.
+    FlowSolver<2> standard = heave<2>(a0, presetText("standardSPH"));
+    run(standard, 0.1, "heave 10 g standardSPH");
+}
+
+TEST(StiffCase, Heave20g)
+{
+    const double a0 = 20 * g, endTime = 0.07;
+    FlowSolver<2> ale = heave<2>(a0, aleSchemes(a0 / (2 * M_PI * 6)));
+    const CaseResult r = run(ale, endTime, "heave 20 g deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+    EXPECT_LT(r.pMin, -2000);
+
+    // standardSPH to t = 0.1 s, the tension's peak: measured 55 % of its particles paired.
+    FlowSolver<2> standard = heave<2>(a0, presetText("standardSPH"));
+    expectFailureNamed(run(standard, 0.1, "heave 20 g standardSPH"));
+}
+
+TEST(StiffCase, Heave3D)
+{
+    // 8 x 4 x 8 particles (H/dx = 4): the coarsest 3D tank that has an interior.
+    const double a0 = 10 * g, endTime = 0.05;
+    FlowSolver<3> ale = heave<3>(a0, aleSchemes(a0 / (2 * M_PI * 6)), 40, 0.0075);
+    const CaseResult r = run(ale, endTime, "heave 10 g 3D deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// A small dam break: a 0.1 x 0.1 m column (H/dx = 20) in a 0.2 x 0.2 m tank, to t = 0.045 s (the front
+// reaches the far wall; from there the density diffusion's limit makes each case cost far more). c0 = 10 sqrt(g H) = 10 m/s unless changed.
+FlowSolver<2> damBreak(const std::string& schemes, double c0, double nu, double dx = 0.005)
+{
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.2, 0.2, 0), BoundaryType::wall);
+    const ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(0.1, 0.1, 0), rho0, c0, gravity);
+    return FlowSolver<2>(makeSettings(tank, schemes, rho0, nu, c0, gravity), fluid);
+}
+
+TEST(StiffCase, StiffLiquidFiveTimesC0)
+{
+    const double endTime = 0.045;
+    FlowSolver<2> solver = damBreak(aleSchemes(2), 50, 1e-6);  // Uref 2 = 2 sqrt(g H), the front's speed
+    const CaseResult r = run(solver, endTime, "dam break c0 x 5 deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+}
+
+// The preset with its Smagorinsky line replaced (an override would merge, keeping Cs).
+std::string noTurbulence(std::string text)
+{
+    const std::string line = "turbulence { type smagorinsky; Cs 0.12; }";
+    const auto at = text.find(line);
+    if (at == std::string::npos) throw std::runtime_error("deltaALESPH preset: no Smagorinsky line");
+    return text.replace(at, line.size(), "turbulence { type none; }");
+}
+
+TEST(StiffCase, NoViscosityAtAll)
+{
+    // nu = 0 and no Smagorinsky: only the density diffusion and the ALE terms remain dissipative.
+    const double endTime = 0.045;
+    FlowSolver<2> solver = damBreak(noTurbulence(aleSchemes(2)), 10, 0.0);
+    const CaseResult r = run(solver, endTime, "dam break nu = 0 deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+}
+
+TEST(StiffCase, VeryViscousLiquid)
+{
+    // nu = 1e-3 (Re = H sqrt(gH)/nu = 100). Its limit 0.125 h^2/nu = 12 ms is far above h/c0 = 1 ms.
+    const double endTime = 0.045;
+    FlowSolver<2> solver = damBreak(aleSchemes(2), 10, 1e-3);
+    const CaseResult r = run(solver, endTime, "dam break nu = 1e-3 deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+}
+
+// ---------------------------------------------------------------------------------------------------
+TEST(StiffCase, ColumnFallsOntoWall)
+{
+    // A 0.04 x 0.08 m column at rest pressure (p = 0), its bottom 0.1 m above the floor, moving down at
+    // 1 m/s: it hits the floor at 1.7 m/s near t = 0.07 s (an impact pressure rho c0 U ~ 34 kPa against
+    // a hydrostatic 0.8 kPa). c0 = 20 m/s (Ma 0.09 at impact).
+    const double dx = 0.005, c0 = 20, endTime = 0.08;
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.1, 0.2, 0), BoundaryType::wall);
+    ParticleSet fluid = latticeFluid(tank, vector(0.03, 0.1, 0), vector(0.07, 0.18, 0), rho0, c0, vector::Zero());
+    for (auto& u : fluid.vectorField("U")) u = vector(0, -1, 0);
+    FlowSolver<2> solver(makeSettings(tank, aleSchemes(2), rho0, 1e-6, c0, gravity), fluid);
+    const CaseResult r = run(solver, endTime, "free fall onto a wall deltaALESPH");
+    // Disorder bound 0.1, not 0.01: after an impact the lattice is rearranged by the flow itself (the
+    // splash at the floor's corners); 0.1 is testTensileInstability's "visibly broken" threshold.
+    // Measured 0.03 paired, nearest 0.33 dx, and 8 wall fix-ups (doc/robustness.md).
+    expectSound(r, endTime, 1e-3, 0.1);
+}
+
+TEST(StiffCase, LongHydrostatic)
+{
+    // H = 0.05 m at H/dx = 10, c0 = 10 m/s: one acoustic period 2H/c0 = 10 ms = 10 steps; 1 s of
+    // flow is 100 periods (2.4 s of CPU; the issue's 10 000 belong in the long validation run).
+    const double dx = 0.005, H = 0.05, c0 = 10, endTime = 1;
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
+    const ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(0.1, H, 0), rho0, c0, gravity);
+    FlowSolver<2> solver(makeSettings(tank, aleSchemes(0.1 * std::sqrt(g * H)), rho0, 1e-6, c0, gravity), fluid);
+    double M = 0;
+    for (double m : solver.mass()) M += m;
+    // Nothing is put in: the scale is the column's potential energy M g H/2.
+    const CaseResult r = run(solver, endTime, "long hydrostatic deltaALESPH", M * g * H / 2, 100);
+    expectSound(r, endTime, 1e-6);
+    EXPECT_LT(solver.diagnostics().UMax, 0.01 * std::sqrt(g * H));  // still at rest
+}
+
+TEST(StiffCase, IsolatedParticlesFly)
+{
+    // Still water 0.05 m deep in a 0.2 x 0.15 m tank, and three lone particles above it thrown at
+    // 2 to 3 m/s: no neighbours (an empty kernel sum, a singular renormalisation matrix), then a wall,
+    // then the water's surface.
+    const double dx = 0.005, c0 = 30, endTime = 0.05;
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.2, 0.15, 0), BoundaryType::wall);
+    ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(0.2, 0.05, 0), rho0, c0, gravity);
+    auto& x = fluid.positions();
+    auto& U = fluid.vectorField("U");
+    const vector starts[3] = {vector(0.02, 0.1, 0), vector(0.1, 0.12, 0), vector(0.15, 0.08, 0)};
+    const vector speeds[3] = {vector(3, 0.5, 0), vector(-2, 1, 0), vector(2, -0.5, 0)};
+    for (int k = 0; k < 3; ++k)
+    {
+        x.push_back(starts[k]);
+        U.push_back(speeds[k]);
+        fluid.scalarField("rho").push_back(rho0);
+        fluid.scalarField("m").push_back(rho0 * dx * dx);
+        fluid.labelField("id").push_back(static_cast<label>(fluid.size() - 1));
+    }
+    FlowSolver<2> solver(makeSettings(tank, aleSchemes(3), rho0, 1e-6, c0, gravity), fluid);
+    const CaseResult r = run(solver, endTime, "isolated particles deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+}
+
+// DISABLED: a measured defect (doc/robustness.md). The 9 particles clump (2 of 9 paired, nearest
+// 0.19 dx), the density diffusion's limit holds the step at under 1 % of the acoustic one, and 10
+// wall fix-ups put particles back through the walls in 0.1 s. The test keeps the bounds a sound run
+// must meet; run it with --gtest_also_run_disabled_tests.
+TEST(StiffCase, DISABLED_SharpCornerFewNeighbours)
+{
+    // A 3 x 3 block of water in the tank's lower left corner (each particle has at most 8 fluid
+    // neighbours, the rest are the two walls' and the corner's ghosts), the tank swaying at 3 Hz with
+    // 5 mm amplitude (peak 1.8 m/s^2) so the block is pressed into the corner and pulled out of it.
+    const double dx = 0.005, c0 = 10, endTime = 0.1;
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
+    const ParticleSet fluid = latticeFluid(tank, vector::Zero(), vector(3 * dx, 3 * dx, 0), rho0, c0, gravity);
+    FlowSettings settings = makeSettings(tank, aleSchemes(0.1), rho0, 1e-6, c0, gravity);
+    settings.motion.motion = TankMotion::harmonic(0.005, 2 * M_PI * 3, vector::UnitX(), TankMotion::Kind::harmonicSway);
+    FlowSolver<2> solver(settings, fluid);
+    const CaseResult r = run(solver, endTime, "sharp corner deltaALESPH");
+    expectSound(r, endTime, 1e-3);
+}
+
+} // namespace
