@@ -13,10 +13,7 @@ namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::latticeFluid;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 constexpr double a = 2.25 * 0.0254, g = 9.81, rho0 = 1000, nu = 1e-6;
 // c0 = 25 m/s: ten times the surge's speed, about 2 sqrt(2 g a) = 2.1 m/s.

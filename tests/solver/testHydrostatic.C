@@ -13,10 +13,7 @@ namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::latticeFluid;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 constexpr double rho0 = 1000, g = 9.81, nu = 1e-6;
 

@@ -20,10 +20,7 @@ namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::latticeFluid;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 // A toy pair damping, du_i = k sum_j (u_j - u_i) w_ij V_j with w_ij = -gradW_ij . x_ij >= 0 (a kernel-
 // shaped weight): it pulls neighbours' velocities together, so its power is never positive.

@@ -29,10 +29,7 @@ namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::latticeFluid;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 constexpr double g = 9.81, rho0 = 1000;
 const vector gravity(0, -g, 0);

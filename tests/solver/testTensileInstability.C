@@ -19,9 +19,7 @@ namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 constexpr double L = 1.0, omega = 1.0, rho0 = 1.0, c0 = 10.0;  // Ma = omega L / (sqrt2 c0) ~ 0.07
 constexpr int nSide = 30;

@@ -10,10 +10,7 @@ namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::latticeFluid;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 TEST(TimeStep, TheSmallestLimitHoldsAndIsNamed)
 {

@@ -8,14 +8,13 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <functional>
 
 namespace
 {
 
 using namespace sph;
-using sph::testing::boxTank;
-using sph::testing::makeSettings;
-using sph::testing::presetText;
+using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 constexpr double rho0 = 1000, g = 9.81, nu = 1e-6;
 
@@ -48,29 +47,19 @@ ParticleSet stillFluid(double dx, double c0, double yS, const vector& lo, const 
     return f;
 }
 
-// `settle`: a lattice cut by a curved wall is not at equilibrium (gaps of up to a spacing along the
-// wall); for that long the velocities are damped (u *= 0.98 a step, as a settling stage: the usual
-// practice for SPH wall particles without a packing algorithm), then the tank runs free for endTime.
 StillResult runStill(const Tank& tank, const ParticleSet& fluid, const ParticleSet& walls, double c0, double yBottom,
-                     double yS, double endTime, double settle = 0, const std::string& preset = "deltaSPH")
+                     double yS, double endTime)
 {
-    const std::string schemes =
-        presetText(preset, std::string("walls { model fixedParticles; }") + (preset == "deltaALESPH" ? " particleShifting { Uref 1; }" : ""));
+    const std::string schemes = presetText("deltaSPH", "walls { model fixedParticles; }");
     FlowSolver<2> solver(makeSettings(tank, schemes, rho0, nu, c0, vector(0, -g, 0)), fluid);
     solver.setWallParticles(walls);
     const double H = yS - yBottom;
     double t = 0, pSum = 0;
     long pCount = 0;
-    while (t < settle - 1e-12)
-    {
-        t += solver.step(t, settle - t);
-        for (auto& u : solver.state().u) u *= 0.98;
-    }
-    endTime += settle;
     while (t < endTime - 1e-12)
     {
         t += solver.step(t, endTime - t);
-        if (t < settle + 0.8 * (endTime - settle)) continue;
+        if (t < 0.8 * endTime) continue;
         // Least-squares p = a + b y over the particles more than 2 dx below the surface.
         Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
         Eigen::Vector2d b = Eigen::Vector2d::Zero();
@@ -88,18 +77,6 @@ StillResult runStill(const Tank& tank, const ParticleSet& fluid, const ParticleS
         ++pCount;
     }
     StillResult r{solver.diagnostics().UMax / std::sqrt(g * H), pSum / pCount / (rho0 * g * H)};
-    {
-        const ParticleSet set = solver.toParticleSet();
-        double s2 = 0;
-        std::size_t imax = 0;
-        for (std::size_t i = 0; i < set.size(); ++i)
-        {
-            s2 += set.vectorField("U")[i].squaredNorm();
-            if (set.vectorField("U")[i].norm() > set.vectorField("U")[imax].norm()) imax = i;
-        }
-        std::cout << "rms speed/sqrt(gH) " << std::sqrt(s2 / set.size()) / std::sqrt(g * H) << ", fastest at ("
-                  << set.positions()[imax].transpose() << ")\n";
-    }
     std::cout << solver.size() << " fluid and " << solver.wallParticleCount() << " wall particles: |u|max/sqrt(gH) = "
               << r.maxSpeed << ", bottom p/(rho g H) = " << r.bottomPressure << "\n";
     return r;

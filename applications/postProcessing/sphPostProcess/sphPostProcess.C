@@ -15,6 +15,7 @@
 #include "energyFunctionObject.H"
 #include "flowSolver.H"
 #include "functionObjectList.H"
+#include "savedEnergy.H"
 #include "solverFlowView.H"
 
 #include <iostream>
@@ -45,9 +46,9 @@ StoredTime readStoredTime(const fs::path& caseDir, const TimeDir& time)
     st.index = u.getLabelOr("index", 0);
     if (u.found("energy"))
     {
-        const Dictionary& e = u.subDict("energy");
-        for (int c = 0; c < channelCount(); ++c) st.works[c] = e.getScalar(channelNames()[c]);
-        st.E0 = EnergyState{e.getScalar("EK0"), e.getScalar("EP0"), e.getScalar("EC0")};
+        const SavedEnergy saved = readSavedEnergy(u.subDict("energy"));
+        st.works = saved.works;
+        st.E0 = saved.E0;
         st.hasWorks = true;
     }
     return st;

@@ -8,6 +8,7 @@
 #include "energyFunctionObject.H"
 #include "flowSolver.H"
 #include "functionObjectList.H"
+#include "savedEnergy.H"
 #include "solverFlowView.H"
 #include "sphSchemes.H"
 #include "tankMotion.H"
@@ -135,11 +136,9 @@ StartPoint readStart(const fs::path& caseDir, const ControlDict& control, const 
         u.found("deltaT0");
         if (u.found("energy"))
         {
-            const Dictionary& e = u.subDict("energy");
-            for (int c = 0; c < channelCount(); ++c) s.works[c] = e.getScalar(channelNames()[c]);
-            s.E0.EK = e.getScalar("EK0");
-            s.E0.EP = e.getScalar("EP0");
-            s.E0.EC = e.getScalar("EC0");
+            const SavedEnergy saved = readSavedEnergy(u.subDict("energy"));
+            s.works = saved.works;
+            s.E0 = saved.E0;
             s.hasEnergyReference = true;
         }
         u.checkUnknownKeywords();
@@ -415,14 +414,7 @@ private:
         u.set("index", index);
         u.set("deltaT", std::max(dt, 0.0));
         u.set("deltaT0", std::max(dt, 0.0));
-        if (energy_)
-        {
-            Dictionary& e = u.setDict("energy");
-            for (int c = 0; c < channelCount(); ++c) e.set(channelNames()[c], solver_->works()[c]);
-            e.set("EK0", energy_->reference().EK);
-            e.set("EP0", energy_->reference().EP);
-            e.set("EC0", energy_->reference().EC);
-        }
+        if (energy_) writeSavedEnergy(u.setDict("energy"), solver_->works(), energy_->reference());
         writeTimeFolder(caseDir_, name, sets, u, control_.writeOptions);
         if (purge == PurgeOld::yes) purgeTimeFolders(caseDir_, control_.purgeWrite);
         functionObjects_.flush();
