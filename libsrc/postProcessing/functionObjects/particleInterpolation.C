@@ -77,7 +77,7 @@ double ParticleInterpolation::kernelSum(const vector& x) const
     return sum;
 }
 
-bool ParticleInterpolation::interpolate(const vector& x, double minSum, double& p, vector& U) const
+bool ParticleInterpolation::interpolate(const vector& x, double minSum, double& p, vector& U, double& kernelSum) const
 {
     double sum = 0, ps = 0;
     vector Us = vector::Zero();
@@ -88,6 +88,7 @@ bool ParticleInterpolation::interpolate(const vector& x, double minSum, double& 
         ps += w * view_.pressure(j);
         Us += w * view_.velocity(j);
     });
+    kernelSum = sum;
     if (!(sum >= minSum) || sum <= 0) return false;
     p = ps / sum;
     U = Us / sum;

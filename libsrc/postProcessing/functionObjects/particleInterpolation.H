@@ -23,8 +23,9 @@ public:
 
     // The kernel sum at x (the Shepard denominator).
     double kernelSum(const vector& x) const;
-    // Shepard-normalised p and U at x; false (p and U untouched) where the kernel sum is below minSum.
-    bool interpolate(const vector& x, double minSum, double& p, vector& U) const;
+    // Shepard-normalised p and U at x, and the kernel sum; false (p and U untouched) where the kernel
+    // sum is below minSum.
+    bool interpolate(const vector& x, double minSum, double& p, vector& U, double& kernelSum) const;
 
 private:
     const FlowView& view_;

@@ -66,8 +66,7 @@ void Probes::write(const FlowView& view)
     {
         // Probe locations are in the tank's frame: in the inertial frame they move with the walls.
         const vector x = locations_[k] + view.wallOffset();
-        sum[k] = interpolation.kernelSum(x);
-        if (!interpolation.interpolate(x, minKernelSum_, p[k], U[k]))
+        if (!interpolation.interpolate(x, minKernelSum_, p[k], U[k], sum[k]))
         {
             p[k] = 0;
             U[k].setZero();
