@@ -39,12 +39,32 @@ add_subdirectory(applications)
 
 # cmake --install build --prefix DIR: DIR/bin (applications), DIR/lib (the static libraries),
 # DIR/include/sloshSPH (every library header, flat as OpenFOAM's lnInclude), DIR/etc (RunFunctions,
-# bashrc, caseDicts; an installed application finds it as ../etc beside its bin/).
+# bashrc, caseDicts; an installed application finds it as ../etc beside its bin/), and
+# DIR/lib/cmake/sloshSPH (sloshSPHConfig.cmake). tests/install checks all of it.
 include(GNUInstallDirs)
-install(TARGETS particleFields sphModels sphPostProcessing ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+include(CMakePackageConfigHelpers)
+set(sloshsph_libraries particleFields sphModels sphPostProcessing)
+# The same names inside this tree as find_package(sloshSPH) gives outside it.
+foreach(lib IN LISTS sloshsph_libraries)
+  add_library(sloshSPH::${lib} ALIAS ${lib})
+  target_compile_features(${lib} PUBLIC cxx_std_17)  # carried to whatever links it
+endforeach()
+install(TARGETS ${sloshsph_libraries} EXPORT sloshSPHTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sloshSPH)
 file(GLOB_RECURSE sloshsph_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libsrc/*.H)
 install(FILES ${sloshsph_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sloshSPH)
 install(DIRECTORY etc/ DESTINATION etc USE_SOURCE_PERMISSIONS)
+# find_package(sloshSPH) for a user's own code against DIR (CMAKE_PREFIX_PATH=DIR): the targets
+# sloshSPH::particleFields, sloshSPH::sphModels, sloshSPH::sphPostProcessing with their dependencies.
+set(sloshsph_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/sloshSPH)
+install(EXPORT sloshSPHTargets NAMESPACE sloshSPH:: DESTINATION ${sloshsph_cmakedir})
+configure_package_config_file(cmake/sloshSPHConfig.cmake.in ${CMAKE_BINARY_DIR}/sloshSPHConfig.cmake
+                              INSTALL_DESTINATION ${sloshsph_cmakedir})
+# 0.x: a minor version may change the interface, so only the same minor version is compatible.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/sloshSPHConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/sloshSPHConfig.cmake ${CMAKE_BINARY_DIR}/sloshSPHConfigVersion.cmake
+        DESTINATION ${sloshsph_cmakedir})
 
 if(SLOSHSPH_BUILD_TESTS)
   enable_testing()

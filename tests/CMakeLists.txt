@@ -43,3 +43,6 @@ foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticle
     add_dependencies(${suite} ${app})
   endif()
 endforeach()
+
+# The installed tree and a project built against it (tests/install).
+add_subdirectory(install)

@@ -3,10 +3,11 @@
 # channels (energy/).
 file(GLOB_RECURSE sphModels_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sphModels STATIC ${sphModels_SOURCES})
+# BUILD_INTERFACE: an installed sloshSPH has every header in include/sloshSPH (CMakeLists.txt's install).
 target_include_directories(sphModels PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels
-  ${CMAKE_CURRENT_SOURCE_DIR}/terms
-  ${CMAKE_CURRENT_SOURCE_DIR}/solver
-  ${CMAKE_CURRENT_SOURCE_DIR}/energy)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/kernels>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/terms>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solver>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/energy>)
 target_link_libraries(sphModels PUBLIC particleFields OpenMP::OpenMP_CXX)
 target_compile_options(sphModels PRIVATE $<$<BOOL:${SLOSHSPH_MARCH}>:-march=${SLOSHSPH_MARCH}>)

@@ -7,9 +7,9 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 file(GLOB_RECURSE sphPostProcessing_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sphPostProcessing STATIC ${sphPostProcessing_SOURCES})
 target_include_directories(sphPostProcessing PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis
-  ${CMAKE_CURRENT_SOURCE_DIR}/vtk)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/functionObjects>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/analysis>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/vtk>)
 target_link_libraries(sphPostProcessing
   PUBLIC particleFields sphModels
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
