@@ -25,7 +25,7 @@ endfunction()
 sloshsph_add_test_suite(testParticleFields particleFields particleFields ZLIB::ZLIB)  # zlib: the tests write .gz files
 sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
-sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing)
+sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing ZLIB::ZLIB)  # zlib: particlesToPNG's test decodes PNGs
 sloshsph_add_test_suite(testSolver solver sphModels sphPostProcessing)
 
 # The Google Benchmark program (speed is measured there, never asserted in a test).
@@ -35,7 +35,8 @@ endif()
 
 # Suites that run the applications need them built first.
 foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticles" "testApplications:sphDictionary"
-             "testApplications:sphFlow" "testApplications:sphListTimes" "testApplications:setParticleFields" "testSolver:sphFlow" "testApplications:energyBudget")
+             "testApplications:sphFlow" "testApplications:sphListTimes" "testApplications:setParticleFields" "testSolver:sphFlow" "testApplications:energyBudget"
+             "testApplications:particlesToPNG")
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 suite)
   list(GET parts 1 app)

@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -49,9 +50,12 @@ private:
 
 const bool registered = registerPairTerm<RelativeDrag>("relativeDrag", "WN_relativeDrag", true);
 
-// The fitted p(y = 0) of p = a + b y over the particles below yMax (testHydrostatic's fit).
-double bottomPressure(const ParticleSet& set, double yMax)
+// The fitted p(y = 0) of p = a + b y (testHydrostatic's fit) over the particles more than 2 dx below
+// the highest, away from the free surface's truncated kernels.
+double bottomPressure(const ParticleSet& set, double dx)
 {
+    double yMax = -HUGE_VAL;
+    for (const vector& x : set.positions()) yMax = std::max(yMax, x[1] - 2 * dx);
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d b = Eigen::Vector2d::Zero();
     for (std::size_t i = 0; i < set.size(); ++i)
@@ -65,16 +69,13 @@ double bottomPressure(const ParticleSet& set, double yMax)
     return A.ldlt().solve(b)[0];
 }
 
-// The depth of a rectangular column of water standing on y = yFloor: twice its centre of mass height.
-double depth(const ParticleSet& set, double yFloor)
+// The weight per unit width of the water over the floor's width, g sum(m) / W: the bottom pressure
+// rho0 g H of a column at rest, whatever its compression (its mass, not its height, sets the weight).
+double weightPerWidth(const ParticleSet& set, const Tank& tank, double g)
 {
-    double my = 0, m = 0;
-    for (std::size_t i = 0; i < set.size(); ++i)
-    {
-        my += set.scalarField("m")[i] * (set.positions()[i][1] - yFloor);
-        m += set.scalarField("m")[i];
-    }
-    return 2 * my / m;
+    double m = 0;
+    for (const double mi : set.scalarField("m")) m += mi;
+    return g * m / (tank.max[0] - tank.min[0]);
 }
 
 ParticleSet fluidOf(const fs::path& caseDir, const TimeDir& time)
@@ -91,22 +92,32 @@ int check(int argc, char** argv)
     const fs::path caseDir = app.casePath();
     const Tank tank = readTank(caseDir);
     const FlowSettings settings = readFlowSettings(caseDir, tank);
-    const double rhoGH0 = settings.transport.rho0 * -settings.gravity[1];  // rho0 g per metre of depth
+    const double g = settings.gravity.norm();
     bool ok = registered;
 
-    // 1. The installed sphFlow's last time folder. The bound is testHydrostatic's: 1 % of rho0 g H
-    // (acoustic waves of period 2H/c0 ride on a single instant; the tests measure 0.3 % averaged).
+    // 1. The installed sphFlow's time folders after the start: their mean bottom pressure against
+    // hydrostatics within testHydrostatic's bound, 1 % of rho0 g H (there over the last fifth of the run,
+    // here over the written instants: acoustic waves of period 2H/c0 ride on each).
     const auto times = listTimes(caseDir);
-    const TimeDir last = times.back();
-    const ParticleSet fluid = fluidOf(caseDir, last);
-    const double H = depth(fluid, tank.min[1]);
-    const double ratio = bottomPressure(fluid, tank.min[1] + H - 2 * tank.dx) / (rhoGH0 * H);
-    std::cout << "time " << last.name << ": depth " << H << " m, bottom p / (rho0 g H) = " << ratio << "\n";
-    if (!(std::abs(ratio - 1) < 0.01))
+    double sum = 0;
+    int n = 0;
+    for (const TimeDir& time : times)
+    {
+        if (time.value == times.front().value) continue;
+        const ParticleSet set = fluidOf(caseDir, time);
+        const double ratio = bottomPressure(set, tank.dx) / weightPerWidth(set, tank, g);
+        std::cout << "time " << time.name << ": bottom p / (rho0 g H) = " << ratio << "\n";
+        sum += ratio;
+        ++n;
+    }
+    std::cout << "mean over " << n << " times: " << sum / n << "\n";
+    if (!(n > 0 && std::abs(sum / n - 1) < 0.01))
     {
         std::cout << "FAILED: the bottom pressure is not rho0 g H within 1 %\n";
         ok = false;
     }
+    const TimeDir last = times.back();
+    const ParticleSet fluid = fluidOf(caseDir, last);
 
     // 2. The term from system/sphSchemes, run on for 50 steps from that state.
     if (settings.schemes.runtimeTerms.size() != 1 || settings.schemes.summary().find("relativeDrag") == std::string::npos)
