@@ -3,9 +3,9 @@
 // exactly conserved. 2D with deltaSPH and deltaALESPH; every preset also in 3D at a coarse resolution.
 #include "solverTestCases.H"
 
-#include <gtest/gtest.h>
+#include "install/externalTerm/bottomPressure.H"
 
-#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -16,24 +16,6 @@ using namespace sph;
 using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
 constexpr double rho0 = 1000, g = 9.81, nu = 1e-6;
-
-// Least-squares fit p = a + b y over the particles below `yMax`; returns p at y = 0 (the bottom).
-template<int D>
-double bottomPressure(const FlowSolver<D>& solver, double yMax)
-{
-    const ParticleSet set = solver.toParticleSet();
-    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d b = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < set.size(); ++i)
-    {
-        const double y = set.positions()[i][1];
-        if (y > yMax) continue;
-        const Eigen::Vector2d row(1.0, y);
-        A += row * row.transpose();
-        b += row * set.scalarField("p")[i];
-    }
-    return A.ldlt().solve(b)[0];
-}
 
 // The mean free-surface level of a rectangular column of water: twice its centre of mass height. It
 // does not care which particle is on top, so shifting's rearrangements of the surface layer do not
@@ -87,7 +69,7 @@ HydrostaticResult runTank(const std::string& schemes, double dx, double width, d
         }
         if (t > 0.8 * endTime)
         {
-            pSum += bottomPressure(solver, H - 2 * dx);
+            pSum += bottomPressure(solver.toParticleSet(), H - 2 * dx);  // install/externalTerm/bottomPressure.H
             ++pCount;
         }
     }

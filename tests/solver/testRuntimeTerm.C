@@ -5,6 +5,7 @@
 
 #include "energyFunctionObject.H"
 #include "functionObjectList.H"
+#include "install/externalTerm/relativeDrag.H"
 #include "runtimePairTerm.H"
 #include "solverFlowView.H"
 
@@ -22,31 +23,8 @@ namespace
 using namespace sph;
 using namespace sph::testing;  // the shared set-ups of solverTestCases.H
 
-// A toy pair damping, du_i = k sum_j (u_j - u_i) w_ij V_j with w_ij = -gradW_ij . x_ij >= 0 (a kernel-
-// shaped weight): it pulls neighbours' velocities together, so its power is never positive.
-template<int D>
-class ToyDrag : public RuntimePairTerm<D>
-{
-public:
-    ToyDrag(const Dictionary& dict, const PairTermContext&, int channel) : k_(dict.getScalar("k")), channel_(channel)
-    {
-        if (!(k_ >= 0)) throw IOError(dict.file(), dict.entry("k").line, "k", "expected k >= 0");
-    }
-    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const override
-    {
-        const double w = -g.gradW.dot(g.xij) * g.Vj;
-        sum.add(g.ghost, Eigen::Matrix<double, D, 1>(w * (s.uViscous[g.j] - t.u)));
-    }
-    double scale(const PairTarget<D>&) const override { return k_; }
-    int channel() const override { return channel_; }
-    std::string summary() const override { return "toy drag"; }
-
-private:
-    double k_;
-    int channel_;
-};
-
-const bool toyDragRegistered = registerPairTerm<ToyDrag>("toyDrag", "WN_toyDrag", true);
+// The toy term: a relative drag whose power is never positive (install/externalTerm/relativeDrag.H).
+const bool toyDragRegistered = registerPairTerm<RelativeDrag>("toyDrag", "WN_toyDrag", true);
 
 TEST(RuntimeTerm, ATermInOneFileIsSelectedComputedAndBookedInItsOwnChannel)
 {

@@ -1,18 +1,21 @@
 // A case-specific pair term built outside sloshSPH, against its installed headers and libraries:
-// relativeDrag, registered with one line, selected by a sub-dictionary of the case's system/sphSchemes.
+// relativeDrag (relativeDrag.H, the term in one file), registered here with one line, selected by a
+// sub-dictionary of the case's system/sphSchemes.
 //
 //   externalTermCheck -case DIR
 //
 // On a still-water case that the installed sphFlow has run (tests/install/runInstallTest), it checks
-// the latest time folder's bottom pressure against hydrostatics, then runs the case on with the term
-// and checks that the term was selected and computed (its work booked in a channel of its own).
+// the time folders' bottom pressure against hydrostatics, then runs the case on with the term and
+// checks that the term was selected and computed (its work booked in a channel of its own).
 // Exits non-zero when a check fails.
 #include "application.H"
 #include "caseProperties.H"
 #include "flowSolver.H"
 #include "runtimePairTerm.H"
 
-#include <Eigen/Dense>
+// Shared with the tests of the source tree (tests/install/externalTerm/).
+#include "bottomPressure.H"
+#include "relativeDrag.H"
 
 #include <algorithm>
 #include <cmath>
@@ -24,49 +27,14 @@ using namespace sph;
 namespace
 {
 
-// du_i/dt = k sum_j (u_j - u_i) w_ij V_j, w_ij = -gradW_ij . x_ij >= 0: pulls neighbours' velocities
-// together, so its power is never positive.
-template<int D>
-class RelativeDrag : public RuntimePairTerm<D>
-{
-public:
-    RelativeDrag(const Dictionary& dict, const PairTermContext&, int channel) : k_(dict.getScalar("k")), channel_(channel)
-    {
-        if (!(k_ >= 0)) throw IOError(dict.file(), dict.entry("k").line, "k", "expected k >= 0");
-    }
-    void pair(const PairSources<D>& s, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const override
-    {
-        const double w = -g.gradW.dot(g.xij) * g.Vj;
-        sum.add(g.ghost, Eigen::Matrix<double, D, 1>(w * (s.uViscous[g.j] - t.u)));
-    }
-    double scale(const PairTarget<D>&) const override { return k_; }
-    int channel() const override { return channel_; }
-    std::string summary() const override { return "relative drag, k = " + std::to_string(k_); }
-
-private:
-    double k_;
-    int channel_;
-};
-
 const bool registered = registerPairTerm<RelativeDrag>("relativeDrag", "WN_relativeDrag", true);
 
-// The fitted p(y = 0) of p = a + b y (testHydrostatic's fit) over the particles more than 2 dx below
-// the highest, away from the free surface's truncated kernels.
-double bottomPressure(const ParticleSet& set, double dx)
+// testHydrostatic's fit, over the particles more than 2 dx below the highest.
+double bottomPressureOf(const ParticleSet& set, double dx)
 {
     double yMax = -HUGE_VAL;
     for (const vector& x : set.positions()) yMax = std::max(yMax, x[1] - 2 * dx);
-    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d b = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < set.size(); ++i)
-    {
-        const double y = set.positions()[i][1];
-        if (y > yMax) continue;
-        const Eigen::Vector2d row(1.0, y);
-        A += row * row.transpose();
-        b += row * set.scalarField("p")[i];
-    }
-    return A.ldlt().solve(b)[0];
+    return bottomPressure(set, yMax);
 }
 
 // The weight per unit width of the water over the floor's width, g sum(m) / W: the bottom pressure
@@ -105,7 +73,7 @@ int check(int argc, char** argv)
     {
         if (time.value == times.front().value) continue;
         const ParticleSet set = fluidOf(caseDir, time);
-        const double ratio = bottomPressure(set, tank.dx) / weightPerWidth(set, tank, g);
+        const double ratio = bottomPressureOf(set, tank.dx) / weightPerWidth(set, tank, g);
         std::cout << "time " << time.name << ": bottom p / (rho0 g H) = " << ratio << "\n";
         sum += ratio;
         ++n;
