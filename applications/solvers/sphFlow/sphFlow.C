@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -264,9 +265,11 @@ public:
                 {
                     // The function objects sample at the step's start time, after its first stage.
                     dt = solver_->step(t, dtMax, [&] {
+                        const auto start = std::chrono::steady_clock::now();
                         const SolverFlowView<D> view(*solver_, t, index);
                         functionObjects_.execute(view, false, timeFolderWritten);
                         timeFolderWritten = false;
+                        functionObjectSeconds_ += secondsSince(start);
                     });
                 }
                 catch (const FlowFailure& f)
@@ -318,7 +321,9 @@ public:
                               << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
                 }
             }
+            const auto endStart = std::chrono::steady_clock::now();
             executeFunctionObjectsAtEnd(t, index, timeFolderWritten);
+            functionObjectSeconds_ += secondsSince(endStart);
         }
         catch (const FlowFailure& f)
         {
@@ -330,6 +335,10 @@ public:
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
                   << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
                   << omp_get_max_threads() << " threads)\n";
+        writePhaseTable(std::cout, solver_->phaseTimes(),
+                        {{"function objects", functionObjectSeconds_}, {"writing", writeSeconds_}}, elapsed);
+        // The process's CPU time (all threads): on a shared machine steadier than the wall time.
+        std::cout << "CPU time " << static_cast<double>(std::clock()) / CLOCKS_PER_SEC << " s\n";
         // The shell's convention for a process ended by a signal: a script sees that the run did not finish.
         if (stoppedBy != 0) return 128 + stoppedBy;
         return 0;
@@ -343,6 +352,11 @@ private:
     FunctionObjectList functionObjects_;
     EnergyFunctionObject* energy_ = nullptr;  // in functionObjects_: its reference goes into uniform/time
     std::set<std::string> foldersBeforeRun_;  // a failed run leaves these as they were
+    double functionObjectSeconds_ = 0, writeSeconds_ = 0;  // the log's phase table
+    static double secondsSince(std::chrono::steady_clock::time_point start)
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
 
     enum class PurgeOld { yes, no };
 
@@ -397,6 +411,13 @@ private:
 
     void writeTime(double t, const std::string& name, long index, double dt, PurgeOld purge)
     {
+        const auto start = std::chrono::steady_clock::now();
+        struct BookWrite  // on every way out
+        {
+            double& seconds;
+            std::chrono::steady_clock::time_point start;
+            ~BookWrite() { seconds += secondsSince(start); }
+        } bookWrite{writeSeconds_, start};
         ParticleSet fluid = solver_->toParticleSet("fluid");
         // The fluid's own fields that no model computes (a marker, a user's tag) move with their particles:
         // the solver keeps the particles' order.

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <ostream>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -80,6 +82,52 @@ FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const Tank& 
     settings.motion = readMotionProperties(caseDir, settings.gravity);
     settings.schemes = SphSchemes::read(caseDir, tank.dx, tank.dimension, settings.transport.nu, settings.transport.c0);
     return settings;
+}
+
+const char* phaseName(Phase p)
+{
+    switch (p)
+    {
+    case Phase::state: return "state, NaN check";
+    case Phase::sources: return "sources (images, ghosts)";
+    case Phase::neighbourBuild: return "neighbour build";
+    case Phase::neighbourStage: return "neighbour stage filter";
+    case Phase::walls: return "wall particles";
+    case Phase::gradients: return "gradient pass";
+    case Phase::freeSurface: return "free-surface pass";
+    case Phase::force: return "force pass";
+    case Phase::integration: return "integration";
+    case Phase::count: break;
+    }
+    return "?";
+}
+
+void writePhaseTable(std::ostream& os, const PhaseTimes& times, const std::vector<std::pair<std::string, double>>& extra,
+                     double wall)
+{
+    const std::ios::fmtflags flags = os.flags();
+    const std::streamsize precision = os.precision();
+    os << "\nPhase                        seconds   share\n";
+    double booked = 0;
+    auto row = [&](const std::string& name, double seconds) {
+        os << std::left << std::setw(27) << name << std::right << std::fixed << std::setprecision(3) << std::setw(10)
+           << seconds << std::setprecision(1) << std::setw(7) << 100 * seconds / std::max(wall, 1e-300) << " %\n";
+    };
+    for (int p = 0; p < static_cast<int>(Phase::count); ++p)
+    {
+        row(phaseName(static_cast<Phase>(p)), times.seconds[p]);
+        booked += times.seconds[p];
+    }
+    for (const auto& [name, seconds] : extra)
+    {
+        row(name, seconds);
+        booked += seconds;
+    }
+    row("other", wall - booked);
+    row("total", wall);
+    os.flags(flags);
+    os.precision(precision);
+    os << times.evaluations << " right-hand sides, " << times.neighbourBuilds << " neighbour-list builds\n";
 }
 
 template<int D>
@@ -801,6 +849,8 @@ void FlowSolver<D>::recordWallPair(std::size_t i, std::size_t j, const Vec& Fp, 
 template<int D>
 void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInfo& info)
 {
+    PhaseClock clock{phaseTimes_};
+    ++phaseTimes_.evaluations;
     const std::size_t N = size();
     const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
     p_.resize(N);
@@ -826,13 +876,22 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
             throw FlowFailure(os.str());
         }
     }
+    clock.book(Phase::state);
     buildSources(s, t);
+    clock.book(Phase::sources);
     buildNeighbourLists();
+    ++phaseTimes_.neighbourBuilds;
+    clock.book(Phase::neighbourBuild);
     extrapolateWallParticles(t);
+    clock.book(Phase::walls);
     renormalisationPass(s);
+    clock.book(Phase::gradients);
     if (settings_.schemes.freeSurface.enabled() || settings_.schemes.particleShifting.enabled()) freeSurfacePass(s);
+    clock.book(Phase::freeSurface);
     updateSourceAuxiliaries(t);
+    clock.book(Phase::sources);
     forcePass(s, t, out, info);
+    clock.book(Phase::force);
     if (!insideStep_) lastPowers_ = info.power;
 }
 
@@ -976,6 +1035,7 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
     const double dt = stable * (1 + 1e-6) >= dtMax ? dtMax : stable;
 
     auto combine = [&](const Derivative& k, double a) {
+        PhaseClock clock{phaseTimes_};
         stageState_.x.resize(N);
         stageState_.u.resize(N);
         stageState_.rho.resize(N);
@@ -987,6 +1047,7 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
             stageState_.rho[i] = state_.rho[i] + a * k.drho[i];
         }
         wrapPeriodic(stageState_);
+        clock.book(Phase::integration);
     };
     combine(k_[0], 0.5 * dt);
     evaluate(stageState_, t + 0.5 * dt, k_[1], info[1]);
@@ -995,6 +1056,7 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
     combine(k_[2], dt);
     evaluate(stageState_, t + dt, k_[3], info[3]);
 
+    PhaseClock clock{phaseTimes_};
     State next;
     next.x.resize(N);
     next.u.resize(N);
@@ -1017,6 +1079,7 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
     {
         works_[c] += w1 * (info[0].power[c] + info[3].power[c]) + w2 * (info[1].power[c] + info[2].power[c]);
     }
+    clock.book(Phase::integration);
     return dt;
 }
 

@@ -20,9 +20,12 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +61,23 @@ struct FlowFailure : public std::runtime_error
 {
     using std::runtime_error::runtime_error;
 };
+
+// Wall-clock seconds spent in each phase of the solver (steady_clock around each phase; sphFlow prints
+// them at the end of its log). Not part of any result.
+enum class Phase { state, sources, neighbourBuild, neighbourStage, walls, gradients, freeSurface, force, integration, count };
+const char* phaseName(Phase p);
+struct PhaseTimes
+{
+    std::array<double, static_cast<std::size_t>(Phase::count)> seconds{};
+    long evaluations = 0;      // right-hand sides
+    long neighbourBuilds = 0;  // neighbour-list builds (cells and candidate lists)
+    double& operator[](Phase p) { return seconds[static_cast<std::size_t>(p)]; }
+    double operator[](Phase p) const { return seconds[static_cast<std::size_t>(p)]; }
+};
+// The table of a run's phases: seconds and share of `wall` for each solver phase, then the `extra`
+// phases measured outside the solver (function objects, writing), then what none of them holds.
+void writePhaseTable(std::ostream& os, const PhaseTimes& times, const std::vector<std::pair<std::string, double>>& extra,
+                     double wall);
 
 template<int D>
 class FlowSolver
@@ -145,6 +165,9 @@ public:
     // Which limit set it (the log says so: a step held far below the acoustic one has a reason).
     TimeStepLimit lastBindingLimit() const { return lastBindingLimit_; }
 
+    // Wall-clock seconds in each phase since construction (not part of any result).
+    const PhaseTimes& phaseTimes() const { return phaseTimes_; }
+
     // Current fields as a particle set: positions, U, rho, p, m, id.
     ParticleSet toParticleSet(const std::string& name = "fluid") const;
 
@@ -192,6 +215,19 @@ private:
     TimeStepLimit lastBindingLimit_ = TimeStepLimit::acoustic;
     bool recordWallForces_ = false;
     bool insideStep_ = false;  // stages 2 to 4 of a step record no wall forces
+    PhaseTimes phaseTimes_;
+    // Books the time since the last call (or construction) to phase p.
+    struct PhaseClock
+    {
+        PhaseTimes& times;
+        std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+        void book(Phase p)
+        {
+            const auto now = std::chrono::steady_clock::now();
+            times[p] += std::chrono::duration<double>(now - last).count();
+            last = now;
+        }
+    };
     std::vector<std::shared_ptr<const RuntimePairTerm<D>>> runtimeTerms_;  // sphSchemes' run-time terms
     std::vector<Vec> wallForce_;  // [(i * 2D + side) * 2 + part], part 0 pressure, 1 viscous
     static std::size_t wallSlot(std::size_t i, int side, int part) { return (i * 2 * D + static_cast<std::size_t>(side)) * 2 + part; }
