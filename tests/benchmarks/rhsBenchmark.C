@@ -1,9 +1,13 @@
 // sloshSPH benchmarks: the cost of the right-hand side of FlowSolver<2> on a 2D hydrostatic tank.
 //
 //   RHS/<preset>/N:<n>/omp:<t>       one evaluate() per iteration, each scheme preset, N = 1e4, 1e5, 1e6,
-//                                    1 and 2 OpenMP threads
+//                                    1 and 2 OpenMP threads, the neighbour lists built at every evaluation
+//   RHS/<preset>/N:100000/omp:<t>/lists:kept   the same with the default neighbour skin: the lists of the
+//                                    first evaluation kept, each timed one filters them (a stage between builds)
 //   Term/<variant>/N:100000/omp:2    deltaSPH with single terms switched off or on: what each term costs
-//   Run/<preset>/N:5000/steps:200/omp:<t>   a whole run, 200 RK4 steps (800 evaluations) from rest
+//   Run/<preset>/N:5000/steps:200/omp:<t>   a whole run, 200 RK4 steps (800 evaluations) from rest (the
+//                                    default skin: at rest the lists are hardly ever rebuilt; whole runs of
+//                                    moving cases: wholeRunBenchmark beside this file)
 //   Memory/<preset>/N:1000000        resident memory per particle of a constructed, evaluated solver
 //
 // The case: a water box nx x ny = N particles (nx/ny close to 1.6) in a 1 m wide tank walled on every
@@ -162,9 +166,12 @@ struct Cached
 std::map<std::string, std::unique_ptr<Cached>> cache;
 constexpr long cacheParticles = 5000000;
 
-Cached& cachedSolver(const std::string& preset, const std::string& overrides, long N)
+// keepLists false: the neighbour lists are built at every evaluation (skin 0), as every stage did
+// before the skin; true: the default skin, so the timed evaluations of the unchanged state only filter
+// the lists of the first (what a stage costs between two builds).
+Cached& cachedSolver(const std::string& preset, const std::string& overrides, long N, bool keepLists)
 {
-    const std::string key = preset + "|" + overrides + "|" + std::to_string(N);
+    const std::string key = preset + "|" + overrides + "|" + std::to_string(N) + (keepLists ? "|kept" : "");
     const auto found = cache.find(key);
     if (found != cache.end()) return *found->second;
     long held = 0;
@@ -175,6 +182,7 @@ Cached& cachedSolver(const std::string& preset, const std::string& overrides, lo
         const TankCase tc = hydrostaticTank(preset, overrides, N);
         c->solver = std::make_unique<FlowSolver<2>>(tc.settings, tc.fluid);
     }
+    if (!keepLists) c->solver->setNeighbourSkin(0);
     // A first evaluation sizes every work array; the timed ones reuse them.
     c->solver->evaluate(c->solver->state(), 0, c->out, c->info);
     return *(cache[key] = std::move(c));
@@ -192,13 +200,13 @@ void setCounters(benchmark::State& state, long N, std::size_t pairs)
 }
 
 void rhsBenchmark(benchmark::State& state, const std::string& preset, const std::string& overrides, long N,
-                  int threads)
+                  int threads, bool keepLists = false)
 {
     omp_set_num_threads(threads);
     Cached* c = nullptr;
     try
     {
-        c = &cachedSolver(preset, overrides, N);
+        c = &cachedSolver(preset, overrides, N, keepLists);
     }
     catch (const std::exception& e)
     {
@@ -337,6 +345,14 @@ void registerAll()
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
             }
+    for (const auto& p : presets)
+        for (int t : {1, 2})
+        {
+            benchmark::RegisterBenchmark(("RHS/" + p + "/" + nLabel(100000) + "/omp:" + std::to_string(t) + "/lists:kept").c_str(),
+                                         [p, t](benchmark::State& s) { rhsBenchmark(s, p, "", 100000, t, true); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+        }
 
     // Single terms switched off or on, on top of deltaSPH (laminar viscosity, antuono diffusion, no
     // turbulence). "densityDiffusion none" also drops the renormalisation pass, which deltaSPH runs only

@@ -106,7 +106,12 @@ void checkGhosts(const WallCase& c)
     // Expected ghosts per parent: for each axis none, the lower or the upper wall if within the
     // support; every combination except "none at all".
     std::map<int, std::vector<std::size_t>> ghostsOf;
-    for (std::size_t g = N; g < xs.size(); ++g) ghostsOf[parent[g]].push_back(g);
+    // Only the active sources: the neighbour skin also plans the ghosts of particles near a wall,
+    // switched off where the rule leaves them out (FlowSolver::sourceActive).
+    const auto& active = solver.sourceActive();
+    std::size_t activeGhosts = 0;
+    for (std::size_t g = N; g < xs.size(); ++g)
+        if (active[g]) { ghostsOf[parent[g]].push_back(g); ++activeGhosts; }
     std::size_t expectedTotal = 0;
     for (std::size_t i = 0; i < N; ++i)
     {
@@ -170,7 +175,7 @@ void checkGhosts(const WallCase& c)
         EXPECT_EQ(mine.size(), static_cast<std::size_t>(std::count(used.begin(), used.end(), true)))
             << "parent " << i << " has ghosts no wall accounts for";
     }
-    EXPECT_EQ(xs.size() - N, expectedTotal);
+    EXPECT_EQ(activeGhosts, expectedTotal);
 }
 
 // Particles: at a wall, in a corner (two walls), one just inside and one just outside the support of

@@ -138,6 +138,7 @@ FlowSolver<D>::FlowSolver(const FlowSettings& settings, const ParticleSet& fluid
       support_(kernel_.supportRadius()),
       support2_(support_ * support_)
 {
+    skin_ = neighbourSkinByH * h_;
     if (settings.tank.dimension != D) throw std::invalid_argument("the tank's dimension does not match the solver's");
     const std::size_t N = fluid.size();
     m_ = fluid.scalarField("m");
@@ -177,6 +178,7 @@ void FlowSolver<D>::setWallParticles(const ParticleSet& walls)
     for (const vector& x : walls.positions()) wallX_.push_back(toDim<Vec>(x));
     wallVolume_ = std::pow(settings_.tank.dx, D);
     wallMass_ = settings_.transport.rho0 * wallVolume_;
+    listsBuilt_ = false;  // the sources change
 }
 
 template<int D>
@@ -219,9 +221,66 @@ typename FlowSolver<D>::Vec FlowSolver<D>::wallFrameForce(double t) const
 // ---------------------------------------------------------------------------------------------------
 // Sources: the fluid, its periodic images, then the mirror ghosts of the walls (Colagrossi & Landrini
 // 2003). Images are built axis by axis from what exists so far, so corners get their images; ghosts
-// likewise, so a corner gets the point reflection through both walls.
+// likewise, so a corner gets the point reflection through both walls. The plan (which source copies
+// which, along which axis) is made at a neighbour build with the skin as margin: an image for every
+// source within support + skin of a periodic side, a ghost for every one within that of a wall (or up
+// to a skin behind it); fillSources then switches each on only where the rule without a skin would
+// have made it, so the sources that take part are those of a plan made at that stage.
 template<int D>
-void FlowSolver<D>::buildSources(const State& s, double t)
+void FlowSolver<D>::planSources(const State& s, double t)
+{
+    const std::size_t N = size();
+    const Tank& tank = settings_.tank;
+    const Vec offset = wallOffset(t);
+    const double reach = support_ + skin_;
+    std::vector<Vec> x(s.x.begin(), s.x.end());  // the planned sources' positions
+    planFrom_.assign(N, -1);
+    planAxis_.assign(N, 0);
+    planSide_.assign(N, 0);
+    auto plan = [&](std::size_t k, int a, int side, double xa) {
+        planFrom_.push_back(static_cast<int>(k));
+        planAxis_.push_back(static_cast<std::uint8_t>(a));
+        planSide_.push_back(static_cast<std::uint8_t>(side));
+        x.push_back(x[k]);
+        x.back()[a] = xa;
+    };
+    for (int a = 0; a < D; ++a)
+    {
+        if (tank.side(a, false) != BoundaryType::periodic) continue;
+        const double lo = tank.min[a] + offset[a], hi = tank.max[a] + offset[a], period = hi - lo;
+        const std::size_t existing = x.size();
+        for (std::size_t k = 0; k < existing; ++k)
+        {
+            const double xa = x[k][a];
+            if (xa < lo + reach) plan(k, a, 1, xa + period);
+            if (xa > hi - reach) plan(k, a, 0, xa - period);
+        }
+    }
+    nImagesEnd_ = x.size();
+    const bool fixedParticles = settings_.schemes.walls.model == WallCondition::Model::fixedParticles;
+    for (int a = 0; a < D && !fixedParticles; ++a)
+    {
+        const std::size_t existing = x.size();
+        for (int upper = 0; upper < 2; ++upper)
+        {
+            if (tank.side(a, upper) != BoundaryType::wall) continue;
+            const double w = (upper ? tank.max[a] : tank.min[a]) + offset[a];
+            for (std::size_t k = 0; k < existing; ++k)
+            {
+                const double d = upper ? w - x[k][a] : x[k][a] - w;
+                if (d >= reach || d < -skin_) continue;
+                plan(k, a, upper, 2 * w - x[k][a]);
+            }
+        }
+    }
+    firstWall_ = x.size();
+}
+
+// The sources at time t from the plan; a planned image or ghost is active where the rule without a
+// skin would make it: its source active and within the support of the periodic side, or within the
+// support in front of the wall.
+template<int D>
+void FlowSolver<D>::fillSources(const State& s, double t)
 {
     const std::size_t N = size();
     const Tank& tank = settings_.tank;
@@ -230,94 +289,84 @@ void FlowSolver<D>::buildSources(const State& s, double t)
     const Vec Uw = wallVelocity(t);
     const Vec fWall = wallFrameForce(t);
     const bool noSlip = settings_.schemes.walls.type == WallCondition::Type::noSlip;
-
-    xs_.assign(s.x.begin(), s.x.end());
-    us_.assign(s.u.begin(), s.u.end());
-    rhos_.assign(s.rho.begin(), s.rho.end());
-    ps_.assign(p_.begin(), p_.end());
-    Vs_.assign(V_.begin(), V_.end());
-    parent_.resize(N);
+    const std::size_t S = firstWall_ + wallX_.size();
+    for (auto* v : {&xs_, &us_, &uvs_, &origin_}) v->resize(S);
+    for (auto* v : {&rhos_, &ps_, &Vs_}) v->resize(S);
+    parent_.resize(S);
+    reflect_.resize(S);
+    active_.resize(S);
+    std::copy(s.x.begin(), s.x.end(), xs_.begin());
+    std::copy(s.u.begin(), s.u.end(), us_.begin());
+    std::copy(s.rho.begin(), s.rho.end(), rhos_.begin());
+    std::copy(p_.begin(), p_.end(), ps_.begin());
+    std::copy(V_.begin(), V_.end(), Vs_.begin());
+    std::copy(s.x.begin(), s.x.end(), origin_.begin());
     for (std::size_t i = 0; i < N; ++i) parent_[i] = static_cast<int>(i);
-    reflect_.assign(N, 0);
-
-    // Where each source's mirror chain starts (itself for the fluid and images): the ghost pressure's
-    // hydrostatic correction spans from there.
-    std::vector<Vec> origin(s.x.begin(), s.x.end());
-    auto copySource = [&](std::size_t k) {
-        xs_.push_back(xs_[k]);
-        us_.push_back(us_[k]);
-        rhos_.push_back(rhos_[k]);
-        ps_.push_back(ps_[k]);
-        Vs_.push_back(Vs_[k]);
-        parent_.push_back(parent_[k]);
-        reflect_.push_back(reflect_[k]);
-        origin.push_back(origin[k]);
+    std::fill_n(reflect_.begin(), N, 0);
+    std::fill_n(active_.begin(), N, 1);
+    auto copySource = [&](std::size_t g, std::size_t k) {
+        xs_[g] = xs_[k];
+        us_[g] = us_[k];
+        rhos_[g] = rhos_[k];
+        ps_[g] = ps_[k];
+        Vs_[g] = Vs_[k];
+        parent_[g] = parent_[k];
+        reflect_[g] = reflect_[k];
+        origin_[g] = origin_[k];
     };
-
-    for (int a = 0; a < D; ++a)
+    for (std::size_t g = N; g < nImagesEnd_; ++g)
     {
-        if (tank.side(a, false) != BoundaryType::periodic) continue;
+        const std::size_t k = static_cast<std::size_t>(planFrom_[g]);
+        const int a = planAxis_[g];
         const double lo = tank.min[a] + offset[a], hi = tank.max[a] + offset[a], period = hi - lo;
-        const std::size_t existing = xs_.size();
-        for (std::size_t k = 0; k < existing; ++k)
-        {
-            const double xa = xs_[k][a];
-            if (xa < lo + support_) { copySource(k); xs_.back()[a] += period; origin.back()[a] += period; }
-            if (xa > hi - support_) { copySource(k); xs_.back()[a] -= period; origin.back()[a] -= period; }
-        }
+        const double xa = xs_[k][a];
+        const bool plus = planSide_[g] == 1;
+        copySource(g, k);
+        xs_[g][a] += plus ? period : -period;
+        origin_[g][a] += plus ? period : -period;
+        active_[g] = active_[k] && (plus ? xa < lo + support_ : xa > hi - support_);
     }
-    nImagesEnd_ = xs_.size();
-    const bool fixedParticles = settings_.schemes.walls.model == WallCondition::Model::fixedParticles;
-
-    for (int a = 0; a < D && !fixedParticles; ++a)
+    for (std::size_t g = nImagesEnd_; g < firstWall_; ++g)
     {
-        const std::size_t existing = xs_.size();
-        for (int upper = 0; upper < 2; ++upper)
-        {
-            if (tank.side(a, upper) != BoundaryType::wall) continue;
-            const double w = (upper ? tank.max[a] : tank.min[a]) + offset[a];
-            for (std::size_t k = 0; k < existing; ++k)
-            {
-                const double d = upper ? w - xs_[k][a] : xs_[k][a] - w;
-                if (d >= support_ || d < 0) continue;
-                copySource(k);
-                const std::size_t g = xs_.size() - 1;
-                xs_[g][a] = 2 * w - xs_[k][a];
-                // Free slip: the normal velocity relative to the wall reverses.
-                us_[g][a] = 2 * Uw[a] - us_[k][a];
-                reflect_[g] = static_cast<std::uint8_t>(reflect_[k] | (1u << a));
-            }
-        }
+        const std::size_t k = static_cast<std::size_t>(planFrom_[g]);
+        const int a = planAxis_[g];
+        const bool upper = planSide_[g] == 1;
+        const double w = (upper ? tank.max[a] : tank.min[a]) + offset[a];
+        const double d = upper ? w - xs_[k][a] : xs_[k][a] - w;
+        copySource(g, k);
+        xs_[g][a] = 2 * w - xs_[k][a];
+        // Free slip: the normal velocity relative to the wall reverses.
+        us_[g][a] = 2 * Uw[a] - us_[k][a];
+        reflect_[g] = static_cast<std::uint8_t>(reflect_[k] | (1u << a));
+        active_[g] = active_[k] && d < support_ && d >= 0;
     }
-    uvs_.assign(us_.begin(), us_.end());
+    std::copy(us_.begin(), us_.begin() + static_cast<std::ptrdiff_t>(firstWall_), uvs_.begin());
     // Ghost pressure: the parent's, corrected hydrostatically across the wall (Marrone et al. 2011);
     // density from the state equation. No slip: the ghost's viscous velocity is 2 U_w - u.
-    for (std::size_t g = nImagesEnd_; g < xs_.size(); ++g)
+    for (std::size_t g = nImagesEnd_; g < firstWall_; ++g)
     {
         const std::size_t k = static_cast<std::size_t>(parent_[g]);
-        ps_[g] = p_[k] + rho0 * fWall.dot(xs_[g] - origin[g]);
+        ps_[g] = p_[k] + rho0 * fWall.dot(xs_[g] - origin_[g]);
         rhos_[g] = rho0 + ps_[g] / (c0 * c0);
         Vs_[g] = m_[k] / rhos_[g];
         if (noSlip) uvs_[g] = 2 * Uw - s.u[k];
     }
-    if (fixedParticles)
+    // The fixed wall particles, where the tank is now; their pressure and velocities are extrapolated
+    // from the fluid once the neighbour lists exist (extrapolateWallParticles).
+    for (std::size_t w = 0; w < wallX_.size(); ++w)
     {
-        // The wall particles, where the tank is now; their pressure and velocities are extrapolated
-        // from the fluid once the neighbour lists exist (extrapolateWallParticles).
-        firstWall_ = xs_.size();
-        for (std::size_t w = 0; w < wallX_.size(); ++w)
-        {
-            xs_.push_back(wallX_[w] + offset);
-            us_.push_back(Uw);  // the continuity velocity: the wall's own (Adami et al. 2012)
-            uvs_.push_back(Uw);
-            rhos_.push_back(rho0);
-            ps_.push_back(0);
-            Vs_.push_back(wallVolume_);
-            parent_.push_back(-1);
-            reflect_.push_back(0);
-        }
+        const std::size_t g = firstWall_ + w;
+        xs_[g] = wallX_[w] + offset;
+        us_[g] = Uw;  // the continuity velocity: the wall's own (Adami et al. 2012)
+        uvs_[g] = Uw;
+        rhos_[g] = rho0;
+        ps_[g] = 0;
+        Vs_[g] = wallVolume_;
+        parent_[g] = -1;
+        reflect_[g] = 0;
+        active_[g] = 1;
+        origin_[g] = xs_[g];
     }
-    else firstWall_ = xs_.size();
 }
 
 // Fixed wall particles (Adami, Hu & Adams 2012, eqs. 27-28): the pressure a Shepard sum of the fluid's,
@@ -337,7 +386,7 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
     {
         double sumW = 0, sumP = 0;
         Vec sumRhoR = Vec::Zero(), sumU = Vec::Zero();
-        for (std::size_t q = wallNbrStart_[w - firstWall_]; q < wallNbrStart_[w - firstWall_ + 1]; ++q)
+        for (std::size_t q = wallNbrStart_[w - firstWall_]; q < wallNbrEnd_[w - firstWall_]; ++q)
         {
             const std::size_t f = static_cast<std::size_t>(wallNbrIndex_[q]);
             const Vec r = xs_[w] - xs_[f];
@@ -362,12 +411,16 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
 }
 
 // ---------------------------------------------------------------------------------------------------
+// The lists of every pair within support + skin, from a cell-linked list with cells that wide, each
+// target's list sorted by source index: a stage's pairs are then visited in source order, whichever
+// build they come from.
 template<int D>
-void FlowSolver<D>::buildNeighbourLists()
+void FlowSolver<D>::buildNeighbourLists(double t)
 {
     const std::size_t N = size();
     const std::size_t S = xs_.size();
-    // A grid over the sources' bounding box, cells one support radius wide.
+    const double cell = support_ + skin_, cell2 = cell * cell;
+    // A grid over the sources' bounding box.
     Vec lo = Vec::Constant(HUGE_VAL), hi = Vec::Constant(-HUGE_VAL);
     for (std::size_t k = 0; k < S; ++k)
     {
@@ -375,7 +428,7 @@ void FlowSolver<D>::buildNeighbourLists()
         hi = hi.cwiseMax(xs_[k]);
     }
     std::array<long, 3> n{1, 1, 1};
-    for (int a = 0; a < D; ++a) n[a] = std::max<long>(1, static_cast<long>((hi[a] - lo[a]) / support_) + 1);
+    for (int a = 0; a < D; ++a) n[a] = std::max<long>(1, static_cast<long>((hi[a] - lo[a]) / cell) + 1);
     const long nCells = n[0] * n[1] * n[2];
     if (nCells > 64 * static_cast<long>(S) + 1024)
     {
@@ -384,14 +437,14 @@ void FlowSolver<D>::buildNeighbourLists()
         throw FlowFailure(os.str());
     }
     auto cellCoord = [&](const Vec& x, int a) {
-        return std::min<long>(n[a] - 1, std::max<long>(0, static_cast<long>((x[a] - lo[a]) / support_)));
+        return std::min<long>(n[a] - 1, std::max<long>(0, static_cast<long>((x[a] - lo[a]) / cell)));
     };
     auto cellIndex = [&](const Vec& x) {
         long c = 0;
         for (int a = D - 1; a >= 0; --a) c = c * n[a] + cellCoord(x, a);
         return c;
     };
-    // Counting sort of the sources by cell (stable, so the order is deterministic).
+    // Counting sort of the sources by cell.
     cellStart_.assign(static_cast<std::size_t>(nCells) + 1, 0);
     std::vector<int> cellOf(S);
     for (std::size_t k = 0; k < S; ++k)
@@ -421,46 +474,101 @@ void FlowSolver<D>::buildNeighbourLists()
                 {
                     const int k = cellSources_[q];
                     if (static_cast<std::size_t>(k) == i) continue;
-                    if ((xs_[k] - xi).squaredNorm() < support2_) visit(k);
+                    if ((xs_[k] - xi).squaredNorm() < cell2) visit(k);
                 }
             }
     };
-
-    nbrStart_.assign(N + 1, 0);
+    // Count, prefix sum, fill and sort: `accept` picks the sources a target gathers from.
+    auto build = [&](std::size_t first, std::size_t count, auto&& accept, std::vector<std::size_t>& start,
+                     std::vector<int>& index) {
+        start.assign(count + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < N; ++i)
-    {
-        std::size_t count = 0;
-        forNeighbours(i, [&](int) { ++count; });
-        nbrStart_[i + 1] = count;
-    }
-    for (std::size_t i = 0; i < N; ++i) nbrStart_[i + 1] += nbrStart_[i];
-    nbrIndex_.resize(nbrStart_[N]);
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            std::size_t c = 0;
+            forNeighbours(first + i, [&](int k) { c += accept(k); });
+            start[i + 1] = c;
+        }
+        for (std::size_t i = 0; i < count; ++i) start[i + 1] += start[i];
+        index.resize(start[count]);
 #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < N; ++i)
-    {
-        std::size_t q = nbrStart_[i];
-        forNeighbours(i, [&](int k) { nbrIndex_[q++] = k; });
-    }
-
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            std::size_t q = start[i];
+            forNeighbours(first + i, [&](int k) {
+                if (accept(k)) index[q++] = k;
+            });
+            std::sort(index.begin() + static_cast<std::ptrdiff_t>(start[i]), index.begin() + static_cast<std::ptrdiff_t>(q));
+        }
+    };
+    build(0, N, [](int) { return true; }, nbrStart_, verletIndex_);
+    nbrIndex_.resize(verletIndex_.size());
+    nbrEnd_.resize(N);
     // Fixed wall particles gather from the fluid and its images only.
-    const std::size_t nWall = S - firstWall_;
-    wallNbrStart_.assign(nWall + 1, 0);
-    if (nWall == 0) return;
-    for (std::size_t w = 0; w < nWall; ++w)
-    {
-        std::size_t count = 0;
-        forNeighbours(firstWall_ + w, [&](int k) { count += static_cast<std::size_t>(k) < nImagesEnd_; });
-        wallNbrStart_[w + 1] = wallNbrStart_[w] + count;
-    }
-    wallNbrIndex_.resize(wallNbrStart_[nWall]);
-    for (std::size_t w = 0; w < nWall; ++w)
-    {
-        std::size_t q = wallNbrStart_[w];
-        forNeighbours(firstWall_ + w, [&](int k) {
-            if (static_cast<std::size_t>(k) < nImagesEnd_) wallNbrIndex_[q++] = k;
-        });
-    }
+    build(firstWall_, S - firstWall_, [&](int k) { return static_cast<std::size_t>(k) < nImagesEnd_; }, wallNbrStart_,
+          wallVerletIndex_);
+    wallNbrIndex_.resize(wallVerletIndex_.size());
+    wallNbrEnd_.resize(S - firstWall_);
+    xsBuild_ = xs_;
+    offsetBuild_ = wallOffset(t);
+    listsBuilt_ = true;
+}
+
+// Whether a source or the walls moved more than half the skin since the build: then a pair within the
+// support now may have been beyond support + skin at the build. A periodic wrap is such a move.
+template<int D>
+bool FlowSolver<D>::movedBeyondSkin(double t) const
+{
+    if (!listsBuilt_ || skin_ <= 0 || xsBuild_.size() != xs_.size()) return true;
+    // With a margin below skin/2 against round-off in the distances.
+    const double limit2 = 0.25 * skin_ * skin_ * (1 - 1e-6);
+    if ((wallOffset(t) - offsetBuild_).squaredNorm() >= limit2) return true;
+    const std::size_t S = xs_.size();
+    double max2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : max2)
+    for (std::size_t k = 0; k < S; ++k) max2 = std::max(max2, (xs_[k] - xsBuild_[k]).squaredNorm());
+    return max2 >= limit2;
+}
+
+// The stage's lists: the build's pairs within the support between active sources, in the build's
+// (source) order, with the same distance test as a build without a skin.
+template<int D>
+void FlowSolver<D>::filterNeighbourLists()
+{
+    auto filter = [&](std::size_t first, std::size_t count, std::size_t sourceEnd, const std::vector<std::size_t>& start,
+                      const std::vector<int>& verlet, std::vector<int>& index, std::vector<std::size_t>& end) {
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            const Vec xi = xs_[first + i];
+            std::size_t q = start[i];
+            for (std::size_t v = start[i]; v < start[i + 1]; ++v)
+            {
+                const int k = verlet[v];
+                if (static_cast<std::size_t>(k) < sourceEnd && active_[k] && (xs_[k] - xi).squaredNorm() < support2_)
+                    index[q++] = k;
+            }
+            end[i] = q;
+        }
+    };
+    filter(0, size(), xs_.size(), nbrStart_, verletIndex_, nbrIndex_, nbrEnd_);
+    filter(firstWall_, xs_.size() - firstWall_, nImagesEnd_, wallNbrStart_, wallVerletIndex_, wallNbrIndex_, wallNbrEnd_);
+}
+
+template<int D>
+std::size_t FlowSolver<D>::neighbourPairs() const
+{
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < nbrEnd_.size(); ++i) pairs += nbrEnd_[i] - nbrStart_[i];
+    return pairs;
+}
+
+template<int D>
+void FlowSolver<D>::setNeighbourSkin(double skin)
+{
+    if (!(skin >= 0)) throw std::invalid_argument("the neighbour skin must be zero or positive");
+    skin_ = skin;
+    listsBuilt_ = false;
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -493,7 +601,7 @@ void FlowSolver<D>::renormalisationPass(const State& s)
         const double rhoi = s.rho[i];
         Mat B = Mat::Zero(), G = Mat::Zero();
         Vec sumGrad = Vec::Zero(), sumRho = Vec::Zero(), sumShift = Vec::Zero();
-        for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+        for (std::size_t q = nbrStart_[i]; q < nbrEnd_[i]; ++q)
         {
             const int j = nbrIndex_[q];
             const Vec xij = xi - xs_[j];
@@ -558,7 +666,7 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
             const Vec n = normal_[i];
             const Vec T = s.x[i] + hs * n;
             bool covered = false;
-            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1] && !covered; ++q)
+            for (std::size_t q = nbrStart_[i]; q < nbrEnd_[i] && !covered; ++q)
             {
                 const int j = nbrIndex_[q];
                 const Vec xji = xs_[j] - s.x[i];
@@ -582,7 +690,7 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
         for (std::size_t i = 0; i < N; ++i)
         {
             if (surfaceOnly_[i]) continue;
-            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+            for (std::size_t q = nbrStart_[i]; q < nbrEnd_[i]; ++q)
             {
                 const int parent = parent_[nbrIndex_[q]];  // -1: a fixed wall particle, never a surface
                 if (parent >= 0 && surfaceOnly_[static_cast<std::size_t>(parent)]) { flag_[i] = SurfaceFlag::band; break; }
@@ -727,7 +835,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
 
             // One pass over the neighbours: each pair's geometry once, every active term's contribution.
             const Vec xi = s.x[i];
-            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+            for (std::size_t q = nbrStart_[i]; q < nbrEnd_[i]; ++q)
             {
                 const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
                 const Vec xij = xi - xs_[j];
@@ -877,11 +985,18 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
         }
     }
     clock.book(Phase::state);
-    buildSources(s, t);
+    if (listsBuilt_) fillSources(s, t);
     clock.book(Phase::sources);
-    buildNeighbourLists();
-    ++phaseTimes_.neighbourBuilds;
+    if (movedBeyondSkin(t))
+    {
+        planSources(s, t);
+        fillSources(s, t);
+        buildNeighbourLists(t);
+        ++phaseTimes_.neighbourBuilds;
+    }
     clock.book(Phase::neighbourBuild);
+    filterNeighbourLists();
+    clock.book(Phase::neighbourStage);
     extrapolateWallParticles(t);
     clock.book(Phase::walls);
     renormalisationPass(s);

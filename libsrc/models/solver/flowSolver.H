@@ -185,7 +185,21 @@ public:
     const std::vector<double>& lambda() const { return lambda_; }
     const std::vector<Vec>& shiftingVelocity() const { return du_; }
     const std::vector<Vec>& densityGradient() const { return gradRho_; }
-    std::size_t neighbourPairs() const { return nbrIndex_.size(); }
+    // The pairs within the support in the last evaluation (each fluid target with each source).
+    std::size_t neighbourPairs() const;
+
+    // Neighbour lists with a skin (Verlet lists): built over support + skin and kept while no source
+    // (fluid, image, ghost, wall particle) and no wall has moved more than skin/2 since the build; the
+    // images and ghosts of every particle within the skin of a periodic side or wall are planned then,
+    // and switched on and off at each stage by the same rule as without a skin. Each stage filters the
+    // lists to the pairs within the support, in source order, so the pairs and the order of every sum
+    // do not depend on when the lists were built: the results are the same for any skin (a restart
+    // matches the run). 0: built at every evaluation. In metres; the default is neighbourSkinByH h.
+    static constexpr double neighbourSkinByH = 0.5;
+    void setNeighbourSkin(double skin);
+    double neighbourSkin() const { return skin_; }
+    // Which sources take part in the last evaluation (a planned image or ghost may be switched off).
+    const std::vector<std::uint8_t>& sourceActive() const { return active_; }
 
     // The source particles of the last evaluation: [0, N) the fluid, [N, firstGhost()) periodic
     // images, then the walls' mirror ghosts; parent = the fluid particle each copies.
@@ -236,6 +250,12 @@ private:
     std::vector<double> p_, V_;
     // Sources: [0, N) the fluid, then periodic images, then ghosts.
     std::vector<Vec> xs_, us_, uvs_, dus_, gradRhos_;
+    std::vector<Vec> origin_;            // where each source's mirror chain starts (hydrostatic correction)
+    std::vector<std::uint8_t> active_;   // off: a planned image or ghost that the rule leaves out this stage
+    // The source plan, fixed between neighbour builds: image or ghost k >= N copies source planFrom_[k]
+    // along axis planAxis_[k]; planSide_ 1: an image shifted by +period or the upper wall's ghost.
+    std::vector<int> planFrom_;
+    std::vector<std::uint8_t> planAxis_, planSide_;
     std::vector<double> rhos_, ps_, Vs_, nuTs_, nuDs_;
     std::vector<int> parent_;
     std::vector<std::uint8_t> reflect_;  // bit a: mirrored across a wall normal to axis a
@@ -245,9 +265,17 @@ private:
     double wallMass_ = 0, wallVolume_ = 0;
     std::vector<std::size_t> wallNbrStart_;  // CSR: each wall particle's fluid (and image) neighbours
     std::vector<int> wallNbrIndex_;
-    // Neighbour lists (CSR over the fluid targets).
-    std::vector<std::size_t> nbrStart_;
-    std::vector<int> nbrIndex_;
+    // Neighbour lists over the fluid targets: the build's (support + skin) in verletIndex_ from
+    // nbrStart_[i] to nbrStart_[i + 1], sorted; the stage's (within the support) in nbrIndex_ from
+    // nbrStart_[i] to nbrEnd_[i]. Likewise for the fixed wall particles (wallNbr*).
+    double skin_ = 0;
+    bool listsBuilt_ = false;
+    std::vector<Vec> xsBuild_;  // the sources' positions at the build
+    Vec offsetBuild_;           // the walls' offset at the build
+    std::vector<std::size_t> nbrStart_, nbrEnd_;
+    std::vector<int> verletIndex_, nbrIndex_;
+    std::vector<std::size_t> wallNbrEnd_;
+    std::vector<int> wallVerletIndex_;
     std::vector<int> cellStart_, cellSources_;
     // Renormalisation-pass results.
     std::vector<double> lambda_, nuT_, nuD_;
@@ -258,8 +286,11 @@ private:
     State stageState_;
     Derivative k_[4];
 
-    void buildSources(const State& s, double t);
-    void buildNeighbourLists();
+    void planSources(const State& s, double t);
+    void fillSources(const State& s, double t);
+    bool movedBeyondSkin(double t) const;
+    void buildNeighbourLists(double t);
+    void filterNeighbourLists();
     void extrapolateWallParticles(double t);
     void renormalisationPass(const State& s);
     void freeSurfacePass(const State& s);
