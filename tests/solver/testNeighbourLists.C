@@ -110,7 +110,6 @@ ListCase swayingTank()
 {
     ListCase c = collapse();
     c.name = "swayingTank";
-    c.preset = "deltaSPH";
     c.fluidMax = vector(0.4, 0.1, 0);
     c.motion.frame = Frame::inertial;
     // 0.04 m at 2 Hz: the walls move at up to 0.5 m/s, half a support radius in 0.04 s.
@@ -122,8 +121,6 @@ ListCase periodicChannel()
 {
     ListCase c = collapse();
     c.name = "periodicChannel";
-    c.preset = "deltaSPH";
-    c.overrides = "";
     c.tank.max = vector(0.2, 0.15, 0);
     c.tank.boundary[0] = c.tank.boundary[1] = BoundaryType::periodic;
     c.fluidMax = vector(0.2, 0.1, 0);
@@ -135,7 +132,6 @@ ListCase wallParticles()
 {
     ListCase c = collapse();
     c.name = "wallParticles";
-    c.preset = "deltaSPH";
     c.overrides = "walls { model fixedParticles; }";
     c.wallParticles = true;
     return c;
