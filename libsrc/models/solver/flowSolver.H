@@ -20,9 +20,12 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +61,23 @@ struct FlowFailure : public std::runtime_error
 {
     using std::runtime_error::runtime_error;
 };
+
+// Wall-clock seconds spent in each phase of the solver (steady_clock around each phase; sphFlow prints
+// them at the end of its log). Not part of any result.
+enum class Phase { state, sources, neighbourBuild, neighbourStage, walls, gradients, freeSurface, force, integration, count };
+const char* phaseName(Phase p);
+struct PhaseTimes
+{
+    std::array<double, static_cast<std::size_t>(Phase::count)> seconds{};
+    long evaluations = 0;      // right-hand sides
+    long neighbourBuilds = 0;  // neighbour-list builds (cells and candidate lists)
+    double& operator[](Phase p) { return seconds[static_cast<std::size_t>(p)]; }
+    double operator[](Phase p) const { return seconds[static_cast<std::size_t>(p)]; }
+};
+// The table of a run's phases: seconds and share of `wall` for each solver phase, then the `extra`
+// phases measured outside the solver (function objects, writing), then what none of them holds.
+void writePhaseTable(std::ostream& os, const PhaseTimes& times, const std::vector<std::pair<std::string, double>>& extra,
+                     double wall);
 
 template<int D>
 class FlowSolver
@@ -145,6 +165,9 @@ public:
     // Which limit set it (the log says so: a step held far below the acoustic one has a reason).
     TimeStepLimit lastBindingLimit() const { return lastBindingLimit_; }
 
+    // Wall-clock seconds in each phase since construction (not part of any result).
+    const PhaseTimes& phaseTimes() const { return phaseTimes_; }
+
     // Current fields as a particle set: positions, U, rho, p, m, id.
     ParticleSet toParticleSet(const std::string& name = "fluid") const;
 
@@ -162,7 +185,21 @@ public:
     const std::vector<double>& lambda() const { return lambda_; }
     const std::vector<Vec>& shiftingVelocity() const { return du_; }
     const std::vector<Vec>& densityGradient() const { return gradRho_; }
-    std::size_t neighbourPairs() const { return nbrIndex_.size(); }
+    // The pairs within the support in the last evaluation (each fluid target with each source).
+    std::size_t neighbourPairs() const;
+
+    // Neighbour lists with a skin (Verlet lists): built over support + skin and kept while no source
+    // (fluid, image, ghost, wall particle) and no wall has moved more than skin/2 since the build; the
+    // images and ghosts of every particle within the skin of a periodic side or wall are planned then,
+    // and switched on and off at each stage by the same rule as without a skin. Each stage filters the
+    // lists to the pairs within the support, in source order, so the pairs and the order of every sum
+    // do not depend on when the lists were built: the results are the same for any skin (a restart
+    // matches the run). 0: built at every evaluation. In metres; the default is neighbourSkinByH h.
+    static constexpr double neighbourSkinByH = 0.5;
+    void setNeighbourSkin(double skin);
+    double neighbourSkin() const { return skin_; }
+    // Which sources take part in the last evaluation (a planned image or ghost may be switched off).
+    const std::vector<std::uint8_t>& sourceActive() const { return active_; }
 
     // The source particles of the last evaluation: [0, N) the fluid, [N, firstGhost()) periodic
     // images, then the walls' mirror ghosts; parent = the fluid particle each copies.
@@ -192,6 +229,19 @@ private:
     TimeStepLimit lastBindingLimit_ = TimeStepLimit::acoustic;
     bool recordWallForces_ = false;
     bool insideStep_ = false;  // stages 2 to 4 of a step record no wall forces
+    PhaseTimes phaseTimes_;
+    // Books the time since the last call (or construction) to phase p.
+    struct PhaseClock
+    {
+        PhaseTimes& times;
+        std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+        void book(Phase p)
+        {
+            const auto now = std::chrono::steady_clock::now();
+            times[p] += std::chrono::duration<double>(now - last).count();
+            last = now;
+        }
+    };
     std::vector<std::shared_ptr<const RuntimePairTerm<D>>> runtimeTerms_;  // sphSchemes' run-time terms
     std::vector<Vec> wallForce_;  // [(i * 2D + side) * 2 + part], part 0 pressure, 1 viscous
     static std::size_t wallSlot(std::size_t i, int side, int part) { return (i * 2 * D + static_cast<std::size_t>(side)) * 2 + part; }
@@ -200,6 +250,12 @@ private:
     std::vector<double> p_, V_;
     // Sources: [0, N) the fluid, then periodic images, then ghosts.
     std::vector<Vec> xs_, us_, uvs_, dus_, gradRhos_;
+    std::vector<Vec> origin_;            // where each source's mirror chain starts (hydrostatic correction)
+    std::vector<std::uint8_t> active_;   // off: a planned image or ghost that the rule leaves out this stage
+    // The source plan, fixed between neighbour builds: image or ghost k >= N copies source planFrom_[k]
+    // along axis planAxis_[k]; planSide_ 1: an image shifted by +period or the upper wall's ghost.
+    std::vector<int> planFrom_;
+    std::vector<std::uint8_t> planAxis_, planSide_;
     std::vector<double> rhos_, ps_, Vs_, nuTs_, nuDs_;
     std::vector<int> parent_;
     std::vector<std::uint8_t> reflect_;  // bit a: mirrored across a wall normal to axis a
@@ -209,9 +265,17 @@ private:
     double wallMass_ = 0, wallVolume_ = 0;
     std::vector<std::size_t> wallNbrStart_;  // CSR: each wall particle's fluid (and image) neighbours
     std::vector<int> wallNbrIndex_;
-    // Neighbour lists (CSR over the fluid targets).
-    std::vector<std::size_t> nbrStart_;
-    std::vector<int> nbrIndex_;
+    // Neighbour lists over the fluid targets: the build's (support + skin) in verletIndex_ from
+    // nbrStart_[i] to nbrStart_[i + 1], sorted; the stage's (within the support) in nbrIndex_ from
+    // nbrStart_[i] to nbrEnd_[i]. Likewise for the fixed wall particles (wallNbr*).
+    double skin_ = 0;
+    bool listsBuilt_ = false;
+    std::vector<Vec> xsBuild_;  // the sources' positions at the build
+    Vec offsetBuild_;           // the walls' offset at the build
+    std::vector<std::size_t> nbrStart_, nbrEnd_;
+    std::vector<int> verletIndex_, nbrIndex_;
+    std::vector<std::size_t> wallNbrEnd_;
+    std::vector<int> wallVerletIndex_;
     std::vector<int> cellStart_, cellSources_;
     // Renormalisation-pass results.
     std::vector<double> lambda_, nuT_, nuD_;
@@ -222,8 +286,11 @@ private:
     State stageState_;
     Derivative k_[4];
 
-    void buildSources(const State& s, double t);
-    void buildNeighbourLists();
+    void planSources(const State& s, double t);
+    void fillSources(const State& s, double t);
+    bool movedBeyondSkin(double t) const;
+    void buildNeighbourLists(double t);
+    void filterNeighbourLists();
     void extrapolateWallParticles(double t);
     void renormalisationPass(const State& s);
     void freeSurfacePass(const State& s);
