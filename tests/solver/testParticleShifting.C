@@ -111,7 +111,7 @@ void checkShifting(double dx, int iterations, double perturbation, bool limiterE
     const auto& sc = solver.settings().schemes;
     const auto& law = sc.particleShifting;
     ASSERT_DOUBLE_EQ(law.Uref, Uref);
-    ASSERT_DOUBLE_EQ(law.l, 4 * dx);  // l = lengthScale h = 2 (2 dx)
+    ASSERT_DOUBLE_EQ(law.l, 4 * dx);  // l_s = shiftingLengthScale h = 2 (2 dx), the preset's
     const Kernel kernel(sc.kernel, D, sc.h);
     const double invWdx = 1 / kernel.W(dx);
     const double dtShift = 0.1 * dx / Uref;

@@ -22,6 +22,7 @@
 #include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <set>
 
@@ -316,6 +317,7 @@ public:
                               << solver_->lastStableDeltaT() << ")  particles " << solver_->size() << "  clock "
                               << std::setprecision(4) << elapsed << " s  left ~ "
                               << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
+                    if (solver_->lastBindingLimit() == FlowSolver<D>::TimeStepLimit::diffusion) logDiffusivityHotSpot();
                 }
             }
             executeFunctionObjectsAtEnd(t, index, timeFolderWritten);
@@ -423,6 +425,29 @@ private:
         if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
         if (d.wallReflections > 0) std::cout << ", wall reflections so far " << d.wallReflections;
         std::cout << std::endl;
+    }
+
+    // Where the deltaLES density diffusion's limit comes from: the particle of the largest nu^delta, its
+    // free-surface class, lambda (the renormalisation matrix's smallest eigenvalue; below 0.2 the plain
+    // gradient is used) and its distance to the nearest tank side, in h. The step collapse of issue 9
+    // is read off these lines (doc/validation.md).
+    void logDiffusivityHotSpot() const
+    {
+        const auto& nuD = solver_->densityDiffusivity();
+        if (nuD.empty()) return;
+        const std::size_t i = std::max_element(nuD.begin(), nuD.end()) - nuD.begin();
+        const auto x = solver_->sourcePositions()[i];  // where the evaluation that computed nu^delta saw it
+        const Tank& tank = solver_->settings().tank;
+        double wall = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < D; ++a) wall = std::min({wall, x[a] - tank.min[a], tank.max[a] - x[a]});
+        const auto& flags = solver_->surfaceFlags();
+        const char* where = flags.empty() ? "no detection"
+                            : flags[i] == SurfaceFlag::surface ? "free surface"
+                            : flags[i] == SurfaceFlag::band    ? "surface band"
+                                                               : "interior";
+        std::cout << "    largest nu^delta " << std::setprecision(4) << nuD[i] << " m^2/s: particle " << i << " at ("
+                  << x.transpose() << "), " << where << ", lambda " << solver_->lambda()[i] << ", "
+                  << wall / solver_->settings().schemes.h << " h from a wall" << std::endl;
     }
 
     // The last good state is written as a time folder before the run stops, unless that would change

@@ -160,6 +160,9 @@ public:
     // Free-surface flags of the last evaluation (surface, band, interior); empty when detection is off.
     const std::vector<SurfaceFlag>& surfaceFlags() const { return flag_; }
     const std::vector<double>& lambda() const { return lambda_; }
+    // nu^delta_i of the deltaLES density diffusion (its pairs' harmonic mean bounds the time step); empty
+    // or zero when that term is off.
+    const std::vector<double>& densityDiffusivity() const { return nuD_; }
     const std::vector<Vec>& shiftingVelocity() const { return du_; }
     const std::vector<Vec>& densityGradient() const { return gradRho_; }
     std::size_t neighbourPairs() const { return nbrIndex_.size(); }

@@ -19,8 +19,13 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
     }
     s.hByDx = d.getScalarOr("hByDx", 2.0);
     if (!(s.hByDx >= 1)) throw IOError(d.file(), d.entry("hByDx").line, "hByDx", "expected h/dx >= 1");
-    s.lengthScaleByH = d.getScalarOr("lengthScale", 2.0);
+    s.lengthScaleByH = d.getScalarOr("lengthScale", 0.5);
     if (!(s.lengthScaleByH > 0)) throw IOError(d.file(), d.entry("lengthScale").line, "lengthScale", "expected a positive l/h");
+    // The shifting law's length is Sun et al.'s 2h and not in question; the LES terms' l is
+    // (doc/validation.md), so each has its own keyword.
+    s.shiftingLengthScaleByH = d.getScalarOr("shiftingLengthScale", 2.0);
+    if (!(s.shiftingLengthScaleByH > 0))
+        throw IOError(d.file(), d.entry("shiftingLengthScale").line, "shiftingLengthScale", "expected a positive l_s/h");
     s.h = s.hByDx * dx;
     const double l = s.lengthScaleByH * s.h;
 
@@ -29,7 +34,7 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
     s.viscosity = ViscosityTerm::read(d.subDict("viscosity"), nu, s.h, c0, dimension);
     s.turbulence = TurbulenceTerm::read(d.subDict("turbulence"), l);
     s.densityDiffusion = DensityDiffusionTerm::read(d.subDict("densityDiffusion"), s.h, c0, l);
-    s.particleShifting = ParticleShiftingTerm::read(d.subDict("particleShifting"), l);
+    s.particleShifting = ParticleShiftingTerm::read(d.subDict("particleShifting"), s.shiftingLengthScaleByH * s.h);
     s.freeSurface = FreeSurfaceDetection::read(d.subDict("freeSurface"));
     const Dictionary& walls = d.subDict("walls");
     s.walls.type = walls.getWordFrom("type", {"freeSlip", "noSlip"}) == "freeSlip" ? WallCondition::Type::freeSlip
@@ -40,7 +45,7 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
     d.found("scheme");  // the preset's name, informative
     // Any other sub-dictionary whose type is a registered run-time term is one more term; built here once
     // to check its keywords (the solver builds it again for its dimension).
-    static const std::vector<std::string> builtIn{"kernel", "hByDx", "lengthScale", "scheme", "continuity",
+    static const std::vector<std::string> builtIn{"kernel", "hByDx", "lengthScale", "shiftingLengthScale", "scheme", "continuity",
                                                   "pressureGradient", "viscosity", "turbulence", "densityDiffusion",
                                                   "particleShifting", "freeSurface", "walls"};
     for (const Dictionary::Entry& e : d.entries())
@@ -91,7 +96,8 @@ std::string SphSchemes::summary() const
     std::ostringstream os;
     auto onOff = [](bool b) { return b ? "" : " (off)"; };
     os << "    kernel            " << (kernel == Kernel::Kind::wendlandC2 ? "wendlandC2" : "cubicSpline") << ", h = "
-       << h << " (h/dx = " << hByDx << "), l = " << lengthScaleByH << " h\n"
+       << h << " (h/dx = " << hByDx << "), l = " << lengthScaleByH << " h = " << lengthScaleByH * hByDx
+       << " dx (LES terms), l_s = " << shiftingLengthScaleByH << " h (shifting)\n"
        << "    continuity        " << (continuity.ale() ? "quasiLagrangian (ALE terms)" : "lagrangian") << "\n"
        << "    pressureGradient  " << (pressureGradient.tensileControl() ? "tensileControl" : "plain") << "\n"
        << "    viscosity         "
@@ -105,7 +111,10 @@ std::string SphSchemes::summary() const
     case DensityDiffusionTerm::Type::none: os << "none"; break;
     case DensityDiffusionTerm::Type::molteniColagrossi: os << "molteniColagrossi, delta = " << densityDiffusion.delta; break;
     case DensityDiffusionTerm::Type::antuono: os << "antuono, delta = " << densityDiffusion.delta; break;
-    case DensityDiffusionTerm::Type::deltaLES: os << "deltaLES, Cdelta = " << densityDiffusion.Cdelta; break;
+    case DensityDiffusionTerm::Type::deltaLES:
+        os << "deltaLES, Cdelta = " << densityDiffusion.Cdelta << ", nu^delta <= "
+           << (densityDiffusion.maxDelta > 0 ? std::to_string(densityDiffusion.maxDelta) + " h c0" : std::string("(no cap)"));
+        break;
     }
     os << "\n    particleShifting  "
        << (particleShifting.enabled() ? "deltaPlus, Uref = " + std::to_string(particleShifting.Uref) : std::string("none")) << "\n"

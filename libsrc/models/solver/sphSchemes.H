@@ -2,7 +2,10 @@
 // with a `type`. Presets for the four named schemes are in etc/caseDicts/sphSchemes/ and a case
 // #includeEtc's one and overrides what it needs.
 //
-//   kernel wendlandC2;  hByDx 2;  lengthScale 2;    // l = lengthScale h, the same l in nu^T, nu^d, shifting
+//   kernel wendlandC2;  hByDx 2;
+//   lengthScale 0.5;                                // l = lengthScale h in nu^T and nu^d (default 0.5: l = dx
+//                                                   // at h = 2 dx, chosen by measurement: doc/validation.md)
+//   shiftingLengthScale 2;                          // l_s = shiftingLengthScale h in the shifting law (Sun et al.)
 //   continuity { type lagrangian; }                 // lagrangian | quasiLagrangian
 //   pressureGradient { type plain; }                // plain | tensileControl
 //   viscosity { type laminar; }                     // none | laminar | artificial (alpha)
@@ -49,7 +52,8 @@ struct SphSchemes
 {
     Kernel::Kind kernel = Kernel::Kind::wendlandC2;
     double hByDx = 2;
-    double lengthScaleByH = 2;
+    double lengthScaleByH = 0.5;
+    double shiftingLengthScaleByH = 2;
     double h = 0;  // hByDx dx
     ContinuityTerm continuity;
     PressureGradientTerm pressureGradient;

@@ -5,18 +5,24 @@
 //   antuono            D_ij = delta h c0, psi_ij = 2 [(rho_j - rho_i) - 1/2 (<grad rho>^L_i + <grad rho>^L_j) . x_ji]
 //                      x_ji/|x_ji|^2  (Antuono et al. 2010, 2012: the delta-SPH term)
 //   deltaLES           D_ij = 2 nu^d_i nu^d_j/(nu^d_i + nu^d_j), nu^d_i = (C_delta l)^2 ||D_i||, with the
-//                      antuono psi (keeping its factor 2; Antuono et al. 2021; physics.md's decisions)
+//                      antuono psi (keeping its factor 2; Antuono et al. 2021; physics.md's decisions);
+//                      maxDelta M caps nu^d_i at M h c0, the delta-SPH coefficient (M = 0: no cap). Why:
+//                      ||D_i|| of a free-surface particle at a wall (the surge's toe) comes from a
+//                      one-sided renormalised gradient and is not the flow's; uncapped, its nu^d set the
+//                      step 100 times below the acoustic one (doc/validation.md, the step collapse).
 //
 // Its power, through the compressible energy, is never positive for molteniColagrossi and only to
 // within higher-order terms for the renormalised forms (Antuono et al. 2015). Channel WN_densityDiffusion.
 #pragma once
 
 #include "dictionary.H"
+#include "switchedOffKeywords.H"
 #include "energyChannels.H"
 #include "pairTerm.H"
 #include "turbulenceTerm.H"
 
 #include <algorithm>
+#include <limits>
 
 namespace sph
 {
@@ -29,6 +35,8 @@ struct DensityDiffusionTerm
     double Cdelta = 6;
     double l = 0;
     double coefficient = 0;  // delta h c0 for the first two
+    double maxDelta = 0;     // deltaLES: the ceiling nu^d <= maxDelta h c0 (0: none)
+    double nuDeltaCeiling = std::numeric_limits<double>::infinity();
 
     bool enabled() const { return type != Type::none; }
     bool needsDensityGradient() const { return type == Type::antuono || type == Type::deltaLES; }
@@ -49,12 +57,18 @@ struct DensityDiffusionTerm
         {
             t.Cdelta = d.getScalarOr("Cdelta", 6.0);
             if (t.Cdelta < 0) throw IOError(d.file(), d.entry("Cdelta").line, "Cdelta", "expected a non-negative constant");
+            // maxDelta: nu^d_i <= maxDelta h c0, the delta-SPH coefficient as a ceiling; 0 for none.
+            t.maxDelta = d.getScalarOr("maxDelta", 0.0);
+            if (t.maxDelta < 0)
+                throw IOError(d.file(), d.entry("maxDelta").line, "maxDelta", "expected a non-negative ceiling (0: none)");
+            t.nuDeltaCeiling = t.maxDelta > 0 ? t.maxDelta * h * c0 : std::numeric_limits<double>::infinity();
         }
+        if (t.type == Type::none) warnSwitchedOffKeywords(d, {"delta", "Cdelta", "maxDelta"});
         t.l = lengthScale;
         return t;
     }
 
-    double nuDelta(double normD) const { return Cdelta * Cdelta * l * l * normD; }
+    double nuDelta(double normD) const { return std::min(Cdelta * Cdelta * l * l * normD, nuDeltaCeiling); }
 
     // psi_ij . gradW, with x_ij = x_i - x_j (so x_ji = -x_ij) and the renormalised density gradients.
     template<class Vec>

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "dictionary.H"
+#include "switchedOffKeywords.H"
 
 namespace sph
 {
@@ -35,6 +36,8 @@ struct FreeSurfaceDetection
             t.lambdaInterior = d.getScalarOr("lambdaInterior", 0.75);
             t.scanRadius = d.getScalarOr("scanRadius", 1.0);
         }
+        else
+            warnSwitchedOffKeywords(d, {"lambdaSurface", "lambdaInterior", "scanRadius"});
         return t;
     }
 };

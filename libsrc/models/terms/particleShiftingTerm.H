@@ -2,7 +2,8 @@
 //
 //   none
 //   deltaPlus  du_i = - Ma l c0 sum_j [1 + R (W_ij/W(dx))^n] gradW_ij V_j,  Ma c0 = Uref  (Sun et al. 2017,
-//              2019 as a velocity; the SLOWD slides' law, with l = 2h), |du| <= maxShift Uref,
+//              2019 as a velocity; the SLOWD slides' law, with l the shifting length, sphSchemes'
+//              shiftingLengthScale h, default 2h as in Sun et al.), |du| <= maxShift Uref,
 //              and near the free surface (Marrone et al. 2010 detection): du = 0 where lambda < 0.4,
 //              projected on the tangent plane (I - n n) where 0.4 <= lambda <= 0.75 or in the band
 //              within 2h of a surface particle, full elsewhere (physics.md 2.3). R = 0.2, n = 4.
@@ -11,6 +12,7 @@
 #pragma once
 
 #include "dictionary.H"
+#include "switchedOffKeywords.H"
 
 #include <cmath>
 
@@ -25,7 +27,7 @@ struct ParticleShiftingTerm
     double n = 4;
     double Uref = 0;
     double maxShift = 0.5;   // |du| <= maxShift Uref
-    double l = 0;            // length scale
+    double l = 0;            // shifting length l_s = shiftingLengthScale h (sphSchemes)
     double WdxInverse = 0;   // 1/W(dx), set by the solver with its kernel
     double lambdaZero = 0.4;     // below: no shift
     double lambdaInterior = 0.75;  // above (and outside the band): full shift
@@ -46,6 +48,8 @@ struct ParticleShiftingTerm
             t.lambdaZero = d.getScalarOr("lambdaZero", 0.4);
             t.lambdaInterior = d.getScalarOr("lambdaInterior", 0.75);
         }
+        else
+            warnSwitchedOffKeywords(d, {"R", "n", "Uref", "maxShift", "lambdaZero", "lambdaInterior"});
         t.l = lengthScale;
         return t;
     }

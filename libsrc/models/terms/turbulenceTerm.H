@@ -4,10 +4,11 @@
 //   smagorinsky  nu^T_i = (C_S l)^2 ||D_i||, ||D|| = sqrt(2 D:D) with the renormalised velocity gradient;
 //                momentum (rho0/rho_i) K sum_j alpha_ij pi_ij gradW V_j with alpha_ij the harmonic mean
 //                2 nu^T_i nu^T_j/(nu^T_i + nu^T_j)  (delta-LES-SPH, Di Mascio et al. 2017, Antuono et al.
-//                2021; C_S = 0.12 and l = 2h as physics.md's decisions). Channel WVturb.
+//                2021; C_S = 0.12 as physics.md's decision; l = sphSchemes' lengthScale h, default dx: doc/validation.md). Channel WVturb.
 #pragma once
 
 #include "dictionary.H"
+#include "switchedOffKeywords.H"
 
 #include <algorithm>
 #include "energyChannels.H"
@@ -35,6 +36,8 @@ struct TurbulenceTerm
             t.Cs = d.getScalarOr("Cs", 0.12);
             if (t.Cs < 0) throw IOError(d.file(), d.entry("Cs").line, "Cs", "expected a non-negative constant");
         }
+        else
+            warnSwitchedOffKeywords(d, {"Cs"});
         t.l = lengthScale;
         return t;
     }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "dictionary.H"
+#include "switchedOffKeywords.H"
 #include "energyChannels.H"
 #include "pairTerm.H"
 
@@ -43,6 +44,8 @@ struct ViscosityTerm
             if (t.alpha < 0) throw IOError(d.file(), d.entry("alpha").line, "alpha", "expected a non-negative alpha");
             t.nuEff = t.alpha * h * c0 / K(dimension);
         }
+        else
+            warnSwitchedOffKeywords(d, {"alpha"});
         return t;
     }
 
