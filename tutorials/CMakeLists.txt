@@ -29,3 +29,14 @@ endforeach()
 foreach(preset standardSPH deltaLESSPH deltaALESPH)
   sloshsph_add_tutorial_test(tutorial.hydrostaticTank.${preset} hydrostaticTank -scheme ${preset})
 endforeach()
+
+# tutorials/Allvalidate -quick: every validation case at its two or three coarsest resolutions, each run's
+# error against its reference and its cost in summary.csv; -check fails when an error is not finite or
+# does not fall from the coarsest to the next resolution where theory says it must.
+add_test(NAME validation.quick
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Allvalidate -quick -check -root ${CMAKE_BINARY_DIR}/validationQuick
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(validation.quick PROPERTIES
+  ENVIRONMENT "SLOSHSPH_DIR=${sloshsph_tree};OMP_NUM_THREADS=1"
+  LABELS "tutorial;validation"
+  TIMEOUT 1800)

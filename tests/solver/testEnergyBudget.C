@@ -240,19 +240,25 @@ TEST(EnergyBudget, DeltaAleSphFrameDifferenceThroughAnImpact)
     // (disorder; after the impact's rarefaction, p < 0 in the bulk), whose power changes by F_TIC . U_T.
     const TankMotion heave = TankMotion::slowdHeave(6 * 9.81, -2, 2 * M_PI * 6, vector::UnitY());
     const std::string schemes = presetText("deltaALESPH", "particleShifting { Uref 4; }");
-    const FrameRun tank = runTankMotion(Frame::tank, heave, schemes, 0.0025, 0.1, 0.2, 0.03, 40, 0.045, 0.03, 0.5);
-    const FrameRun inertial = runTankMotion(Frame::inertial, heave, schemes, 0.0025, 0.1, 0.2, 0.03, 40, 0.045, 0.03, 0.5);
+    // maxCFL 0.25, not the deltaSPH tests' 0.5: with the preset's l = dx and diffusivity ceiling the
+    // acoustic step holds through the impact (with l = 2h the diffusion limit held it far lower), and
+    // at 0.5 the residual, RK4's dt^4 error, was 2.9e-3 of Wext, above the 1e-3.
+    const FrameRun tank = runTankMotion(Frame::tank, heave, schemes, 0.0025, 0.1, 0.2, 0.03, 40, 0.045, 0.03, 0.25);
+    const FrameRun inertial = runTankMotion(Frame::inertial, heave, schemes, 0.0025, 0.1, 0.2, 0.03, 40, 0.045, 0.03, 0.25);
     const double difference = inertial.dissipated - tank.dissipated;
     std::cout << "deltaALESPH slab: dissipated, inertial - tank = " << difference << " J/m of " << tank.dissipated << "; by channel:";
     for (int c = 1; c < channelCount(); ++c) std::cout << " " << channelNames()[c] << " " << inertial.works[c] - tank.works[c];
     std::cout << "\n";
-    // Measured: the frames differ by 0.85 J/m (of 1.63 J/m dissipated in the tank frame), 97 % of it
-    // in the tensile-control channel; the ALE (shifting) channel agrees to 0.3 %. The ALE term's
-    // frame dependence changes the trajectories a little, so the other channels differ by up to 8 %.
+    // Measured (preset l = dx, maxDelta 0.1, CFL 0.25): the frames differ by 1.12 J/m (of 1.57 J/m
+    // dissipated in the tank frame), 101 % of it in the tensile-control channel; the ALE (shifting)
+    // channel differs by 11 %, the others by up to 8 % (2.2 % density diffusion, 8.5 % walls).
     const double tensileDifference = inertial.works[int(Channel::tensileControl)] - tank.works[int(Channel::tensileControl)];
     EXPECT_GT(std::abs(difference), 0.1 * std::abs(tank.dissipated));  // a real, measured difference
     EXPECT_NEAR(tensileDifference / difference, 1.0, 0.05);
-    EXPECT_NEAR(inertial.works[int(Channel::shifting)] / tank.works[int(Channel::shifting)], 1.0, 0.01);
+    // The ALE channel holds the absolute velocity too, so it is frame-dependent by construction: 0.3 %
+    // apart with the former preset's l = 2h, 11 % with l = dx and the diffusivity ceiling (0.886 at
+    // CFL 0.5, 0.890 at 0.25: not the time error). Bounded as the other channels.
+    EXPECT_NEAR(inertial.works[int(Channel::shifting)] / tank.works[int(Channel::shifting)], 1.0, 0.15);
     for (int c : {int(Channel::turbulent), int(Channel::densityDiffusion), int(Channel::wall)})
         EXPECT_NEAR(inertial.works[c] / tank.works[c], 1.0, 0.15) << channelNames()[c];
     expectEachFrameCloses(tank, inertial);

@@ -177,7 +177,7 @@ void expectFailureNamed(const CaseResult& r)
 // a0) and the first downward stage, where the tank accelerates down at up to 0.85 a0 and the floor
 // holds the water in tension. c0 = 40 m/s as the flagship's tests (Ma under 0.1 relative to the tank).
 template<int D>
-FlowSolver<D> heave(double a0, const std::string& schemes, double c0 = 40, double dx = 0.005)
+FlowSolver<D> heave(double a0, const std::string& schemes, double c0 = 40, double dx = 0.005, double maxCFL = 1)
 {
     const double L = D == 3 ? 0.06 : 0.1, H = D == 3 ? 0.03 : 0.05;
     BlockParticlesSpec spec;
@@ -197,6 +197,7 @@ FlowSolver<D> heave(double a0, const std::string& schemes, double c0 = 40, doubl
     const ParticleSet fluid = generateParticles(spec, tp, gravity - a0 * vector::UnitY()).fluid;
     FlowSettings settings = makeSettings(spec.tank, schemes, rho0, 1e-6, c0, gravity);
     settings.motion.motion = TankMotion::slowdHeave(a0, -2, 2 * M_PI * 6, vector::UnitY());
+    settings.timeStep.maxCFL = maxCFL;
     return FlowSolver<D>(settings, fluid);
 }
 
@@ -242,7 +243,10 @@ TEST(StiffCase, Heave3D)
 {
     // 8 x 4 x 8 particles (H/dx = 4): the coarsest 3D tank that has an interior.
     const double a0 = 10 * g, endTime = 0.05;
-    FlowSolver<3> ale = heave<3>(a0, aleSchemes(a0 / (2 * M_PI * 6)), 40, 0.0075);
+    // maxCFL 0.5: the residual is RK4's time error (dt^4). With the preset's l = 2h the diffusion limit
+    // held the step far below the acoustic one and the residual was tiny at CFL 1; with l = dx and the
+    // diffusivity ceiling the acoustic step holds, and at CFL 1 the residual was 2.9e-3 of the scale.
+    FlowSolver<3> ale = heave<3>(a0, aleSchemes(a0 / (2 * M_PI * 6)), 40, 0.0075, 0.5);
     const CaseResult r = run(ale, endTime, "heave 10 g 3D deltaALESPH");
     expectSound(r, endTime, 1e-3);
 }

@@ -35,7 +35,7 @@ struct DensityDiffusionTerm
     double Cdelta = 6;
     double l = 0;
     double coefficient = 0;  // delta h c0 for the first two
-    double maxDelta = 0;     // deltaLES: the ceiling nu^d <= maxDelta h c0 (0: none)
+    double maxDelta = 0.1;   // deltaLES: the ceiling nu^d <= maxDelta h c0 (0: none)
     double nuDeltaCeiling = std::numeric_limits<double>::infinity();
 
     bool enabled() const { return type != Type::none; }
@@ -57,8 +57,9 @@ struct DensityDiffusionTerm
         {
             t.Cdelta = d.getScalarOr("Cdelta", 6.0);
             if (t.Cdelta < 0) throw IOError(d.file(), d.entry("Cdelta").line, "Cdelta", "expected a non-negative constant");
-            // maxDelta: nu^d_i <= maxDelta h c0, the delta-SPH coefficient as a ceiling; 0 for none.
-            t.maxDelta = d.getScalarOr("maxDelta", 0.0);
+            // maxDelta: nu^d_i <= maxDelta h c0, the delta-SPH coefficient as a ceiling; 0 for none. The
+            // default 0.1 was chosen on the dam break among 0.05, 0.1, 0.2 and none (doc/validation.md).
+            t.maxDelta = d.getScalarOr("maxDelta", 0.1);
             if (t.maxDelta < 0)
                 throw IOError(d.file(), d.entry("maxDelta").line, "maxDelta", "expected a non-negative ceiling (0: none)");
             t.nuDeltaCeiling = t.maxDelta > 0 ? t.maxDelta * h * c0 : std::numeric_limits<double>::infinity();
