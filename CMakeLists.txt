@@ -20,6 +20,18 @@ option(SLOSHSPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # Empty by default: a build must run on any x86-64 (or other) machine it is copied to. Private to
 # sphModels, so nothing that links sloshSPH inherits it.
 set(SLOSHSPH_MARCH "" CACHE STRING "-march for the models library, e.g. x86-64-v2 or native (empty: none)")
+# libFuzzer targets in tests/fuzz (tests/fuzz/runFuzz builds and runs them): clang, everything
+# instrumented for coverage with AddressSanitizer and UBSan, programs in the build folder's bin/ (not
+# platforms/bin, whose release programs they would replace).
+option(SLOSHSPH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(SLOSHSPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SLOSHSPH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS program_options)
@@ -36,6 +48,9 @@ endif()
 
 add_subdirectory(libsrc)
 add_subdirectory(applications)
+if(SLOSHSPH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # cmake --install build --prefix DIR: DIR/bin (applications), DIR/lib (the static libraries),
 # DIR/include/sloshSPH (every library header, flat as OpenFOAM's lnInclude), DIR/etc (RunFunctions,

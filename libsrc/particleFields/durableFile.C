@@ -15,36 +15,57 @@ namespace fs = std::filesystem;
 
 std::string lastErrorCause() { return errno != 0 ? std::strerror(errno) : "unknown cause"; }
 
-void writeFileDurably(const fs::path& file, const std::string& content)
+DurableFile::~DurableFile()
 {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+void DurableFile::open()
+{
+    if (fd_ >= 0) return;
     errno = 0;
-    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw IOError(file.string(), 0, "", "cannot open for writing: " + lastErrorCause());
+    fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw IOError(file_.string(), 0, "", "cannot open for writing: " + lastErrorCause());
+}
+
+void DurableFile::write(const std::string& content)
+{
     const char* data = content.data();
     std::size_t left = content.size();
     while (left > 0)
     {
         errno = 0;
-        const ssize_t written = ::write(fd, data, left);
+        const ssize_t written = ::write(fd_, data, left);
         if (written < 0 && errno == EINTR) continue;
         if (written <= 0)
-        {
-            const std::string cause = written == 0 ? std::string("no byte written") : lastErrorCause();
-            ::close(fd);
-            throw IOError(file.string(), 0, "", "cannot write: " + cause);
-        }
+            throw IOError(file_.string(), 0, "", "cannot write: " + (written == 0 ? std::string("no byte written") : lastErrorCause()));
         data += written;
         left -= static_cast<std::size_t>(written);
     }
+}
+
+void DurableFile::sync()
+{
     errno = 0;
-    if (::fsync(fd) != 0)
-    {
-        const std::string cause = lastErrorCause();
-        ::close(fd);
-        throw IOError(file.string(), 0, "", "cannot flush to disk (fsync): " + cause);
-    }
+    if (::fsync(fd_) != 0) throw IOError(file_.string(), 0, "", "cannot flush to disk (fsync): " + lastErrorCause());
+}
+
+void DurableFile::close()
+{
+    if (fd_ < 0) return;
     errno = 0;
-    if (::close(fd) != 0) throw IOError(file.string(), 0, "", "cannot close: " + lastErrorCause());
+    const int status = ::close(fd_);
+    fd_ = -1;
+    if (status != 0) throw IOError(file_.string(), 0, "", "cannot close: " + lastErrorCause());
+}
+
+void writeFileDurably(const fs::path& file, const std::string& content)
+{
+    DurableFile f(file);
+    f.open();
+    f.write(content);
+    f.sync();
+    f.close();
 }
 
 void syncFolder(const fs::path& folder)

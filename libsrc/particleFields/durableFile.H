@@ -9,9 +9,32 @@
 namespace sph
 {
 
+// A file written with POSIX calls, so that it can be fsync'ed: open() creates or truncates it, write()
+// writes all it is given, sync() flushes it to the disk. Every failure is an IOError naming the file and
+// the cause (strerror: "No space left on device"); what was written before a failure stays written.
+class DurableFile
+{
+public:
+    explicit DurableFile(std::filesystem::path file) : file_(std::move(file)) {}
+    ~DurableFile();
+    DurableFile(const DurableFile&) = delete;
+    DurableFile& operator=(const DurableFile&) = delete;
+
+    const std::filesystem::path& path() const { return file_; }
+    bool isOpen() const { return fd_ >= 0; }
+    void open();
+    void write(const std::string& content);
+    void sync();
+    void close();
+
+private:
+    std::filesystem::path file_;
+    int fd_ = -1;
+};
+
 // Writes `content` to `file` and fsyncs it, so that it is on the disk before a rename publishes it.
-// A failure is an IOError naming the file and the cause (strerror: "No space left on device"); the
-// caller, who chose the (temporary) name, removes what was written.
+// A failure is an IOError naming the file and the cause; the caller, who chose the (temporary) name,
+// removes what was written.
 void writeFileDurably(const std::filesystem::path& file, const std::string& content);
 
 // fsyncs a folder, so that the names created or renamed in it are on the disk (a machine crash right

@@ -283,6 +283,10 @@ TEST(SphFlow, AFailingRunSaysWhyAndLeavesItsStartFolderAsItWas)
     o.location = "0/fluid";
     sph::writeVectorField(dir / "0/fluid/U", fluid.vectorField("U"), o);
     const auto startFolder = folderContents(dir / "0");
+    // An earlier run's energy.dat of the same start time: the failed run must not truncate it.
+    const fs::path energyFile = dir / "postProcessing/energy/0/energy.dat";
+    writeFile(energyFile, "0\t1\n");
+    const std::string energy = readFile(energyFile);
     EXPECT_EQ(run(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 1);
     const std::string log = readFile(dir / "log.sphFlow");
     // It says where and when (here the flying particle's density goes negative before it is checked
@@ -293,6 +297,7 @@ TEST(SphFlow, AFailingRunSaysWhyAndLeavesItsStartFolderAsItWas)
     // rewrite (p recomputed, deltaT 0 in uniform/time).
     EXPECT_NE(log.find("the last good state is the start folder 0, left as it was"), std::string::npos) << log;
     EXPECT_TRUE(folderContents(dir / "0") == startFolder) << "the failed run changed the start folder 0";
+    EXPECT_EQ(readFile(energyFile), energy) << "the failed run truncated the earlier run's energy.dat";
     EXPECT_EQ(sph::listTimes(dir).size(), 1u);
     fs::remove_all(dir);
 }

@@ -12,16 +12,21 @@
 //     steps; the indicator is the largest fraction of particles whose nearest neighbour is closer than
 //     dx/2 (on a lattice 0; pairing/clumping drives it up, as testTensileInstability.C measures), and
 //     the smallest nearest distance over dx is printed and bounded too.
+//   - the solver's own indicator, Diagnostics::pairedShare, equals the brute-force paired fraction at
+//     every sample (an identity: its neighbour lists hold every pair that close), and sphFlow's
+//     TimeStepWatch, fed every step, never calls the step collapsing.
 // standardSPH runs where it is known to fail (tension under a downward-accelerating tank): the failure
-// must be detected and named, either by a FlowFailure message or by the disorder indicator.
+// must be named by the solver itself, by a FlowFailure message or its numerical-cavitation warning.
 #include "energyFunctionObject.H"
 #include "solverTestCases.H"
+#include "timeStepWatch.H"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -50,6 +55,10 @@ struct CaseResult
     double minDtTime = 0;
     double pMin = HUGE_VAL;
     long reflections = 0;          // wall fix-ups (FlowSolver::reflectAtWalls)
+    long indicatorMismatches = 0;  // samples where Diagnostics::pairedShare differs from the brute force
+    double maxPairedShare = 0;     // the solver's indicator, largest over the samples
+    std::string cavitationWarning; // the solver's warning at the sample where it was largest, if any
+    std::string collapse;          // TimeStepWatch's message, empty when none
     double relResidual() const { return maxResidual / energyScale; }
 };
 
@@ -93,6 +102,20 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
     r.energyScale = energyFloor;
     const std::clock_t start = std::clock();
     double t = 0;
+    TimeStepWatch watch;
+    auto sample = [&] {
+        double paired, nearest;
+        disorder(solver, dx, paired, nearest);
+        r.maxPairedFraction = std::max(r.maxPairedFraction, paired);
+        r.minNearest = std::min(r.minNearest, nearest);
+        const auto d = solver.diagnostics();
+        if (d.pairedShare != paired) ++r.indicatorMismatches;
+        if (d.pairedShare >= r.maxPairedShare)
+        {
+            r.maxPairedShare = d.pairedShare;
+            r.cavitationWarning = FlowSolver<D>::cavitationWarning(d);
+        }
+    };
     try
     {
         while (t < endTime - 1e-12)
@@ -100,6 +123,8 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
             const double dt = solver.step(t, endTime - t);
             t += dt;
             ++r.steps;
+            if (r.collapse.empty())
+                r.collapse = watch.check(solver.lastStableDeltaT(), FlowSolver<D>::limitName(solver.lastBindingLimit()));
             // The documented stretch: a limit within a millionth of dtMax takes dtMax (flowSolver.H).
             if (!(dt > 0) || dt > solver.lastStableDeltaT() * (1 + 1e-6)) ++r.dtViolations;
             if (solver.lastStableDeltaT() / acoustic < r.minDtOverAcoustic)
@@ -112,23 +137,14 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
             r.maxResidual = std::max(r.maxResidual, std::abs(EnergyFunctionObject::residual(E, E0, solver.works())));
             r.energyScale = std::max({r.energyScale, std::abs(solver.works()[int(Channel::external)]), E.EK, std::abs(E.EP - E0.EP)});
             r.pMin = std::min(r.pMin, solver.diagnostics().pMin);
-            if (r.steps % sampleEvery == 0)
-            {
-                double paired, nearest;
-                disorder(solver, dx, paired, nearest);
-                r.maxPairedFraction = std::max(r.maxPairedFraction, paired);
-                r.minNearest = std::min(r.minNearest, nearest);
-            }
+            if (r.steps % sampleEvery == 0) sample();
         }
     }
     catch (const FlowFailure& e)
     {
         r.failure = e.what();
     }
-    double paired, nearest;
-    disorder(solver, dx, paired, nearest);
-    r.maxPairedFraction = std::max(r.maxPairedFraction, paired);
-    r.minNearest = std::min(r.minNearest, nearest);
+    sample();
     r.reached = t;
     r.reflections = solver.diagnostics().wallReflections;
     r.cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
@@ -136,7 +152,10 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
               << r.cpu << " s; residual " << r.maxResidual << " of scale " << r.energyScale << " = " << r.relResidual()
               << "; paired fraction " << r.maxPairedFraction << ", min nearest " << r.minNearest << " dx; min dt/acoustic "
               << r.minDtOverAcoustic << " (" << r.minDtLimit << ", t = " << r.minDtTime << "); pMin " << r.pMin << "; dt violations " << r.dtViolations << "; wall fix-ups "
-              << r.reflections << (r.failure.empty() ? std::string() : "; FAILURE: " + r.failure) << "\n";
+              << r.reflections << "; solver's paired share " << r.maxPairedShare
+              << (r.cavitationWarning.empty() ? std::string() : "; WARNING: " + r.cavitationWarning)
+              << (r.collapse.empty() ? std::string() : "; COLLAPSE: " + r.collapse)
+              << (r.failure.empty() ? std::string() : "; FAILURE: " + r.failure) << "\n";
     return r;
 }
 
@@ -151,17 +170,21 @@ void expectSound(const CaseResult& r, double endTime, double residualBound, doub
     // lattice; a nearest neighbour closer than 0.3 dx is a clump no healthy flow makes.
     EXPECT_LT(r.maxPairedFraction, pairedBound);
     EXPECT_GT(r.minNearest, nearestBound);
+    EXPECT_EQ(r.indicatorMismatches, 0);
+    EXPECT_TRUE(r.cavitationWarning.empty()) << r.cavitationWarning;
+    EXPECT_TRUE(r.collapse.empty()) << r.collapse;
 }
 
-// standardSPH in tension: its known failure (pairing, "numerical cavitation") must be visible, either
-// as a FlowFailure naming the cause or as the disorder indicator over a tenth (testTensileInstability's
-// threshold for a visibly broken lattice); a run that ends with an ordered lattice and no message would
-// be the silent wrong answer this guards against... or a sign that the case no longer has tension.
+// standardSPH in tension: its known failure (pairing, "numerical cavitation") must be named by the
+// solver, either as a FlowFailure naming the cause or as its cavitation warning (over
+// FlowSolver::cavitationShare of the particles paired); a run that ends with no message would be the
+// silent wrong answer this guards against... or a sign that the case no longer has tension.
 void expectFailureNamed(const CaseResult& r)
 {
     EXPECT_EQ(r.dtViolations, 0);
-    const bool named = !r.failure.empty() || r.maxPairedFraction > 0.1;
-    EXPECT_TRUE(named) << "standardSPH ended ordered (paired " << r.maxPairedFraction << ") with no failure";
+    EXPECT_EQ(r.indicatorMismatches, 0);
+    const bool named = !r.failure.empty() || !r.cavitationWarning.empty();
+    EXPECT_TRUE(named) << "standardSPH ended with no failure and no warning (paired " << r.maxPairedFraction << ")";
     if (!r.failure.empty())
     {
         const bool cause = r.failure.find("NaN") != std::string::npos || r.failure.find("density") != std::string::npos
@@ -169,6 +192,7 @@ void expectFailureNamed(const CaseResult& r)
                            || r.failure.find("far outside") != std::string::npos;
         EXPECT_TRUE(cause) << r.failure;
     }
+    if (!r.cavitationWarning.empty()) EXPECT_NE(r.cavitationWarning.find("numerical cavitation"), std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -368,6 +392,64 @@ TEST(StiffCase, DISABLED_SharpCornerFewNeighbours)
     FlowSolver<2> solver(settings, fluid);
     const CaseResult r = run(solver, endTime, "sharp corner deltaALESPH");
     expectSound(r, endTime, 1e-3);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The collapse watch (timeStepWatch.H, which sphFlow runs after every step) on step sequences whose
+// outcome follows from its rule: the smallest step of each window of 200 steps, falling for 10 windows
+// in a row and by 10 in all, or a step under 1e-3 of the first.
+long stepsUntilStopped(const std::function<double(long)>& dt, std::string& why, long maxSteps = 200000)
+{
+    TimeStepWatch watch;
+    for (long n = 0; n < maxSteps; ++n)
+    {
+        why = watch.check(dt(n), "force");
+        if (!why.empty()) return n + 1;
+    }
+    return -1;
+}
+
+TEST(StiffCase, GeometricallyCollapsingStepStops)
+{
+    // dt_n = q^n, q = 0.999 (the steps add up to 1000 dt_0: the run never passes that time). Window k
+    // ends at step 200 k with its smallest step q^(200 k - 1); windows 2 on each fall, and the fall
+    // from window 1's q^199 reaches 10 when 200 (k - 1) ln(1/q) >= ln 10: k = 13, step 2600.
+    std::string why;
+    EXPECT_EQ(stepsUntilStopped([](long n) { return std::pow(0.999, n); }, why), 2600);
+    EXPECT_NE(why.find("collapsing"), std::string::npos) << why;
+    EXPECT_NE(why.find("(the force limit)"), std::string::npos) << why;
+}
+
+TEST(StiffCase, HarmonicallyCollapsingStepStops)
+{
+    // dt_n = 1/(n + 300): the step of a force limit under a growing acceleration; its sum grows only
+    // as log n, so the run would take e^(T/dt) steps. Each window falls; window k's smallest step is
+    // 1/(200 k + 299) and the fall from window 1's 1/499 reaches 10 at 200 k >= 4691: k = 24.
+    std::string why;
+    EXPECT_EQ(stepsUntilStopped([](long n) { return 1.0 / (n + 300); }, why), 4800);
+    EXPECT_NE(why.find("collapsing"), std::string::npos) << why;
+}
+
+TEST(StiffCase, ImpactDipsOfTheStepDoNotStopTheRun)
+{
+    // 100 impacts: each takes the step down by 50 over 1000 steps (5 windows falling) and back up over
+    // the next 1000, as the density diffusion's limit does in an impact (doc/validation.md: 1.3e-5 to
+    // 1.7e-6 s and back). No run of 10 falling windows: never stopped.
+    std::string why;
+    auto dip = [](long n) {
+        const long phase = n % 2000;
+        const double depth = std::log(50.0) / 1000;
+        return std::exp(-depth * (phase < 1000 ? phase : 2000 - phase));
+    };
+    EXPECT_EQ(stepsUntilStopped(dip, why), -1) << why;
+}
+
+TEST(StiffCase, StepUnderItsFloorStopsAtOnce)
+{
+    // minDeltaTFraction 1e-3: the step at 1e-4 of the first stops the run at that step.
+    std::string why;
+    EXPECT_EQ(stepsUntilStopped([](long n) { return n < 50 ? 1.0 : 1e-4; }, why), 51);
+    EXPECT_NE(why.find("collapsed to 0.0001 (the force limit), below 0.001 of the first step 1"), std::string::npos) << why;
 }
 
 } // namespace

@@ -13,6 +13,7 @@
 #include "sphSchemes.H"
 #include "tankMotion.H"
 #include "timeFolders.H"
+#include "timeStepWatch.H"
 
 #include <omp.h>
 
@@ -164,6 +165,7 @@ public:
         FlowSettings settings = readFlowSettings(caseDir, tank);
         settings.timeStep = timeStepControls();
         start_ = readStart(caseDir, control_, tank);
+        stepWatch_ = TimeStepWatch(TimeStepWatch::Settings{control_.minDeltaTFraction});
         for (const TimeDir& t : listTimes(caseDir)) foldersBeforeRun_.insert(t.name);
         // %.{p}g with p < 17 does not round-trip every double.
         if (control_.writeOptions.format == WriteFormat::ascii && control_.writeOptions.precision < 17)
@@ -199,7 +201,7 @@ public:
         double t = start_.time;
         long index = start_.index;
         const double tStart = t;
-        double firstDt = -1, lastDt = 0;
+        double lastDt = 0;
         double lastWritten = t;
         std::string lastName = start_.name;
         const double eps = 1e-12;  // relative tolerance for "at the write time"
@@ -275,18 +277,14 @@ public:
                     return 1;
                 }
                 // The collapse check uses the stability limit: a step clipped to a write time may be short.
-                const double stable = solver_->lastStableDeltaT();
-                if (firstDt < 0) firstDt = stable;
                 lastDt = dt;
-                if (stable < control_.minDeltaTFraction * firstDt)
+                const std::string collapse =
+                    stepWatch_.check(solver_->lastStableDeltaT(), FlowSolver<D>::limitName(solver_->lastBindingLimit()));
+                if (!collapse.empty())
                 {
-                    std::ostringstream os;
-                    os << "the stable time step collapsed to " << stable << " (the "
-                       << FlowSolver<D>::limitName(solver_->lastBindingLimit()) << " limit)" << ", below " << control_.minDeltaTFraction
-                       << " of the first step " << firstDt;
                     t += dt;
                     ++index;
-                    fail(t, index, dt, os.str());
+                    fail(t, index, dt, collapse);
                     return 1;
                 }
                 // Land exactly on the write and end times when the step was clipped to them.
@@ -325,7 +323,8 @@ public:
             fail(t, index, lastDt, f.what());
             return 1;
         }
-        functionObjects_.flush();
+        // No step, no rows: an earlier run's files of the same start time are left as they were.
+        if (index != start_.index) functionObjects_.flush();
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
                   << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
@@ -343,6 +342,7 @@ private:
     FunctionObjectList functionObjects_;
     EnergyFunctionObject* energy_ = nullptr;  // in functionObjects_: its reference goes into uniform/time
     std::set<std::string> foldersBeforeRun_;  // a failed run leaves these as they were
+    TimeStepWatch stepWatch_;
 
     enum class PurgeOld { yes, no };
 
@@ -386,7 +386,7 @@ private:
     // The last rows, at the end time, with the powers (and wall forces) of one more evaluation.
     void executeFunctionObjectsAtEnd(double t, long index, bool timeFolderWritten)
     {
-        if (functionObjects_.objects().empty()) return;
+        if (functionObjects_.objects().empty() || index == start_.index) return;
         typename FlowSolver<D>::Derivative k;
         typename FlowSolver<D>::StageInfo info;
         solver_->evaluate(solver_->state(), t, k, info);
@@ -408,6 +408,9 @@ private:
             if (!fluid.hasLabel(n)) fluid.labelField(n) = f;
         std::vector<const ParticleSet*> sets{&fluid};
         for (const auto& set : start_.carriedSets) sets.push_back(&set);
+        // The rows up to this time on the disk before the folder is: a machine crash leaves no folder
+        // without its rows.
+        functionObjects_.flush();
         Dictionary u;
         u.set("value", t);
         u.set("name", "\"" + name + "\"");
@@ -417,12 +420,15 @@ private:
         if (energy_) writeSavedEnergy(u.setDict("energy"), solver_->works(), energy_->reference());
         writeTimeFolder(caseDir_, name, sets, u, control_.writeOptions);
         if (purge == PurgeOld::yes) purgeTimeFolders(caseDir_, control_.purgeWrite);
-        functionObjects_.flush();
         const auto d = solver_->diagnostics();
         std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
         if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
         if (d.wallReflections > 0) std::cout << ", wall reflections so far " << d.wallReflections;
-        std::cout << std::endl;
+        std::ostringstream paired;
+        paired << std::setprecision(3) << 100 * d.pairedShare;
+        std::cout << ", paired particles " << paired.str() << " %" << std::endl;
+        const std::string cavitation = FlowSolver<D>::cavitationWarning(d);
+        if (!cavitation.empty()) std::cerr << "--> sloshSPH Warning: time " << name << ": " << cavitation << std::endl;
     }
 
     // The last good state is written as a time folder before the run stops, unless that would change
@@ -452,7 +458,7 @@ private:
         {
             std::cerr << "    and the last good state could not be written: " << e.what() << "\n";
         }
-        functionObjects_.flush();
+        if (index != start_.index) functionObjects_.flush();
     }
 };
 

@@ -1091,11 +1091,40 @@ typename FlowSolver<D>::Diagnostics FlowSolver<D>::diagnostics() const
         d.UMax = std::max(d.UMax, state_.u[i].norm());
     }
     d.wallReflections = reflections_;
+    // The last evaluation's neighbour lists hold every pair within a support radius of the stage it
+    // was built for; the particles have since moved by less than a spacing, so every pair now closer
+    // than pairedDistance dx is among them.
+    if (nbrStart_.size() == size() + 1 && size() > 0)
+    {
+        const double r = pairedDistance * settings_.tank.dx, r2 = r * r;
+        long paired = 0;
+        for (std::size_t i = 0; i < size(); ++i)
+        {
+            for (std::size_t q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+            {
+                const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
+                if (j < size() && (state_.x[i] - state_.x[j]).squaredNorm() < r2) { ++paired; break; }
+            }
+        }
+        d.pairedShare = static_cast<double>(paired) / static_cast<double>(size());
+    }
     if (settings_.schemes.freeSurface.enabled() && flag_.size() == size())
     {
         d.freeSurfaceCount = std::count(flag_.begin(), flag_.end(), SurfaceFlag::surface);
     }
     return d;
+}
+
+template<int D>
+std::string FlowSolver<D>::cavitationWarning(const Diagnostics& d)
+{
+    if (!(d.pairedShare > cavitationShare)) return "";
+    std::ostringstream os;
+    os.precision(3);
+    os << "numerical cavitation: " << 100 * d.pairedShare << " % of the particles have a neighbour closer than "
+       << pairedDistance << " dx (particles pairing and clumping; the pressure is down to " << d.pMin
+       << " Pa): the flow there is not resolved (a scheme with particle shifting, deltaALESPH, keeps the particles apart)";
+    return os.str();
 }
 
 template class FlowSolver<2>;

@@ -154,8 +154,16 @@ public:
         double pMin = 0, pMax = 0, UMax = 0;
         long freeSurfaceCount = -1;  // -1 when detection is off
         long wallReflections = 0;    // particles put back through a wall since the start of the run
+        // The share of fluid particles with a fluid neighbour closer than pairedDistance dx: 0 on a
+        // lattice; particles pairing and clumping (numerical cavitation) raise it.
+        double pairedShare = 0;
     };
     Diagnostics diagnostics() const;
+    // Numerical cavitation, standardSPH's failure under negative pressure (particles pair and clump,
+    // no NaN, a silently wrong answer): a warning for the log when over cavitationShare of the particles
+    // are paired, empty otherwise. The threshold is measured in doc/robustness.md.
+    static constexpr double pairedDistance = 0.5, cavitationShare = 0.05;
+    static std::string cavitationWarning(const Diagnostics& d);
 
     // Free-surface flags of the last evaluation (surface, band, interior); empty when detection is off.
     const std::vector<SurfaceFlag>& surfaceFlags() const { return flag_; }

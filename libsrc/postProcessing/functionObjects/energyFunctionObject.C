@@ -36,7 +36,7 @@ void EnergyFunctionObject::write(const FlowView& view)
     for (int c = 0; c < channelCount(); ++c)
         if (isNumerical(c)) { WN += works[c]; PN += powers[c]; }
     std::ostringstream os;
-    os.precision(file_.stream().precision());
+    os.precision(file_.precision());
     os << view.time() << "\t" << E.EK << "\t" << E.EP << "\t" << E.EC << "\t" << E.EK + E.EP;
     for (double w : works) os << "\t" << w;
     os << "\t" << WN << "\t" << residual(E, E0_, works);

@@ -109,8 +109,8 @@ void Forces::write(const FlowView& view)
             for (int a = 0; a < 3; ++a) os << "\t" << (*w)[a];
     };
     std::ostringstream f, m;
-    f.precision(forceFile_->stream().precision());
-    m.precision(momentFile_->stream().precision());
+    f.precision(forceFile_->precision());
+    m.precision(momentFile_->precision());
     row(r.pressure, r.viscous, f);
     row(r.pressureMoment, r.viscousMoment, m);
     forceFile_->writeRow(f.str());

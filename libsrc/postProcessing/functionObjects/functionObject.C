@@ -1,7 +1,5 @@
 #include "functionObject.H"
 
-#include "durableFile.H"
-
 #include <algorithm>
 #include <cerrno>
 #include <iomanip>
@@ -158,29 +156,41 @@ std::vector<vector> FunctionObject::readVectorList(const Dictionary& dict, const
 }
 
 // ---------------------------------------------------------------------------------------------------
-FunctionObjectFile::FunctionObjectFile(const fs::path& file, int precision) : file_(file)
+FunctionObjectFile::FunctionObjectFile(const fs::path& file, int precision)
+    : file_(file), precision_(std::max(precision, 12))
 {
-    errno = 0;
-    os_.open(file_);
-    if (!os_) throw IOError(file_.string(), 0, "", "cannot open for writing: " + lastErrorCause());
-    os_ << std::setprecision(std::max(precision, 12));
 }
 
-// The stream buffers rows: a failure shows when a full buffer goes to the file, and errno then holds
-// the cause of that write (ENOSPC, EFBIG, EIO).
 void FunctionObjectFile::writeRow(const std::string& row)
 {
-    const std::string line = row + "\n";
-    errno = 0;
-    os_.write(line.data(), static_cast<std::streamsize>(line.size()));
-    if (!os_) throw IOError(file_.string(), 0, "", "cannot write: " + lastErrorCause());
+    held_ += row;
+    held_ += '\n';
+    ++rows_;
+    // Once open, the file takes the rows as a stream's buffer would; before, only after a step (the
+    // header and the first step's row are all a run failing in its first step has written).
+    if ((opened_ && held_.size() >= bufferBytes) || (!opened_ && held_.size() >= holdBytes && rows_ >= 3)) writeHeld();
+}
+
+void FunctionObjectFile::writeHeld()
+{
+    const bool first = !opened_;
+    if (first)
+    {
+        file_.open();
+        opened_ = true;
+    }
+    // A failed write keeps nothing held: what reached the file stays (at most one torn row), and the
+    // error stops the run.
+    std::string rows;
+    rows.swap(held_);
+    file_.write(rows);
+    if (first) syncFolder(file_.path().parent_path());
 }
 
 void FunctionObjectFile::flush()
 {
-    errno = 0;
-    os_.flush();
-    if (!os_) throw IOError(file_.string(), 0, "", "cannot write: " + lastErrorCause());
+    writeHeld();
+    file_.sync();
 }
 
 } // namespace sph

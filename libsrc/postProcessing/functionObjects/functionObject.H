@@ -24,11 +24,11 @@
 #pragma once
 
 #include "dictionary.H"
+#include "durableFile.H"
 #include "flowView.H"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -105,20 +105,33 @@ private:
     static std::map<std::string, Constructor>& registry();
 };
 
-// A file of rows for a function object: opened once, a header, whole rows (each written with one call,
-// so an interrupted write leaves at most one torn last row).
+// A file of rows for a function object: a header, then whole rows (each written with one call, so an
+// interrupted write leaves at most one torn last row). The file is created, or an existing one
+// truncated, only at the first flush(), or once the rows held exceed holdBytes after at least one step
+// (two rows after the header): a run that fails before its first step leaves the file of an earlier
+// run from the same start time as it was. flush() writes the rows held and fsyncs the file; the solver
+// calls it at every time-folder write, so that after a crash of the machine the rows up to the last
+// complete time folder are on the disk. Rows not flushed when the object is destroyed are dropped:
+// they belong to steps after the last time folder.
 class FunctionObjectFile
 {
 public:
     FunctionObjectFile(const std::filesystem::path& file, int precision);
-    std::ostream& stream() { return os_; }
-    const std::filesystem::path& path() const { return file_; }
+    int precision() const { return precision_; }
+    const std::filesystem::path& path() const { return file_.path(); }
     void writeRow(const std::string& row);  // row without the newline
     void flush();
 
+    static constexpr std::size_t holdBytes = std::size_t(1) << 20;  // the most held before the file is opened
+    static constexpr std::size_t bufferBytes = std::size_t(1) << 16;  // written out once open
+
 private:
-    std::filesystem::path file_;
-    std::ofstream os_;
+    DurableFile file_;
+    int precision_;
+    std::string held_;   // rows not yet written to the file
+    long rows_ = 0;      // rows written with writeRow, the header included
+    bool opened_ = false;
+    void writeHeld();
 };
 
 } // namespace sph

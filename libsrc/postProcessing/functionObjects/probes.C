@@ -75,7 +75,7 @@ void Probes::write(const FlowView& view)
     for (std::size_t f = 0; f < fields_.size(); ++f)
     {
         std::ostringstream os;
-        os.precision(files_[f]->stream().precision());
+        os.precision(files_[f]->precision());
         os << std::setw(15) << std::left << view.time() << std::right;
         for (std::size_t k = 0; k < locations_.size(); ++k)
         {

@@ -68,7 +68,7 @@ void SurfaceElevation::write(const FlowView& view)
 {
     const auto h = heights(view);
     std::ostringstream os;
-    os.precision(file_->stream().precision());
+    os.precision(file_->precision());
     os << std::setw(15) << std::left << view.time() << std::right;
     for (double y : h) os << " " << std::setw(15) << y;
     file_->writeRow(os.str());
