@@ -325,6 +325,10 @@ public:
         }
         // No step, no rows: an earlier run's files of the same start time are left as they were.
         if (index != start_.index) functionObjects_.flush();
+        // The wall fix-up is a guard: a wall that leaks is a defect of the boundary, said once at the end.
+        if (const long leaked = solver_->diagnostics().wallReflections; leaked > 0)
+            std::cerr << "--> sloshSPH Warning: particles passed through the mirror-ghost walls " << leaked
+                      << " times and were put back by the wall fix-up (doc/robustness.md: the wall leak)" << std::endl;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
                   << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
