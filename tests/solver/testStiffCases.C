@@ -396,7 +396,7 @@ TEST(StiffCase, DISABLED_SharpCornerFewNeighbours)
 
 // ---------------------------------------------------------------------------------------------------
 // The collapse watch (timeStepWatch.H, which sphFlow runs after every step) on step sequences whose
-// outcome follows from its rule: the smallest step of each window of 200 steps, falling for 10 windows
+// outcome follows from its rule: the smallest step of each window of 1000 steps, falling for 20 windows
 // in a row and by 10 in all, or a step under 1e-3 of the first.
 long stepsUntilStopped(const std::function<double(long)>& dt, std::string& why, long maxSteps = 200000)
 {
@@ -411,11 +411,12 @@ long stepsUntilStopped(const std::function<double(long)>& dt, std::string& why, 
 
 TEST(StiffCase, GeometricallyCollapsingStepStops)
 {
-    // dt_n = q^n, q = 0.999 (the steps add up to 1000 dt_0: the run never passes that time). Window k
-    // ends at step 200 k with its smallest step q^(200 k - 1); windows 2 on each fall, and the fall
-    // from window 1's q^199 reaches 10 when 200 (k - 1) ln(1/q) >= ln 10: k = 13, step 2600.
+    // dt_n = q^n, q = 0.99995 (the steps add up to 20 000 dt_0: the run never passes that time; the
+    // floor 1e-3 would stop it only at step 138 000). Window k ends at step 1000 k with its smallest
+    // step q^(1000 k - 1); windows 2 on each fall, and the fall from window 1's q^999 reaches 10 when
+    // 1000 (k - 1) ln(1/q) >= ln 10, k - 1 >= 46.05: k = 48, step 48 000.
     std::string why;
-    EXPECT_EQ(stepsUntilStopped([](long n) { return std::pow(0.999, n); }, why), 2600);
+    EXPECT_EQ(stepsUntilStopped([](long n) { return std::pow(0.99995, n); }, why), 48000);
     EXPECT_NE(why.find("collapsing"), std::string::npos) << why;
     EXPECT_NE(why.find("(the force limit)"), std::string::npos) << why;
 }
@@ -423,25 +424,28 @@ TEST(StiffCase, GeometricallyCollapsingStepStops)
 TEST(StiffCase, HarmonicallyCollapsingStepStops)
 {
     // dt_n = 1/(n + 300): the step of a force limit under a growing acceleration; its sum grows only
-    // as log n, so the run would take e^(T/dt) steps. Each window falls; window k's smallest step is
-    // 1/(200 k + 299) and the fall from window 1's 1/499 reaches 10 at 200 k >= 4691: k = 24.
+    // as log n, so the run would take e^(T/dt) steps. Window k's smallest step is 1/(1000 k + 299):
+    // the fall from window 1's 1/1299 is 10 at k = 13, and the 20 falling windows in a row are
+    // windows 2 to 21: step 21 000.
     std::string why;
-    EXPECT_EQ(stepsUntilStopped([](long n) { return 1.0 / (n + 300); }, why), 4800);
+    EXPECT_EQ(stepsUntilStopped([](long n) { return 1.0 / (n + 300); }, why), 21000);
     EXPECT_NE(why.find("collapsing"), std::string::npos) << why;
 }
 
-TEST(StiffCase, ImpactDipsOfTheStepDoNotStopTheRun)
+TEST(StiffCase, DipsAndOnsetsOfALimitDoNotStopTheRun)
 {
-    // 100 impacts: each takes the step down by 50 over 1000 steps (5 windows falling) and back up over
-    // the next 1000, as the density diffusion's limit does in an impact (doc/validation.md: 1.3e-5 to
-    // 1.7e-6 s and back). No run of 10 falling windows: never stopped.
+    // An onset as the flagship's (slowdHeave -test, measured): the step falls by 20 in 2000 steps, from
+    // the acoustic limit to the density diffusion's, and holds there; then 20 impacts, each taking it
+    // down by 20 over 10 000 steps (10 windows falling) and back up over the next 10 000. Never a run
+    // of 20 falling windows: never stopped.
     std::string why;
-    auto dip = [](long n) {
-        const long phase = n % 2000;
-        const double depth = std::log(50.0) / 1000;
-        return std::exp(-depth * (phase < 1000 ? phase : 2000 - phase));
+    auto steps = [](long n) {
+        const double onset = std::pow(20.0, -std::min(n, 2000L) / 2000.0);
+        const long phase = n % 20000;
+        const double depth = std::log(20.0) / 10000;
+        return onset * std::exp(-depth * static_cast<double>(phase < 10000 ? phase : 20000 - phase));
     };
-    EXPECT_EQ(stepsUntilStopped(dip, why), -1) << why;
+    EXPECT_EQ(stepsUntilStopped(steps, why, 400000), -1) << why;
 }
 
 TEST(StiffCase, StepUnderItsFloorStopsAtOnce)

@@ -20,9 +20,13 @@ public:
     struct Settings
     {
         double minFraction = 1e-3;
-        long window = 200;  // steps
-        int windows = 10;   // falling windows in a row: 2000 steps
-        double fall = 10;   // over them
+        // Falling windows in a row: 20 000 steps. The flagship (slowdHeave -test) falls by 20 from its
+        // acoustic step to the density diffusion's limit in 2000 steps, then holds there for 10^5 steps:
+        // a fall that stops, which windows of 200 steps and 10 in a row took for a collapse (measured,
+        // doc/robustness.md).
+        long window = 1000;  // steps
+        int windows = 20;
+        double fall = 10;    // over them
     };
 
     explicit TimeStepWatch(const Settings& s) : s_(s) {}
