@@ -1,3 +1,4 @@
 add_subdirectory(particleFields)
 add_subdirectory(models)
 add_subdirectory(postProcessing)
+add_subdirectory(caseCheck)

@@ -25,8 +25,22 @@ endfunction()
 sloshsph_add_test_suite(testParticleFields particleFields particleFields ZLIB::ZLIB)  # zlib: the tests write .gz files
 sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
-sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing)
+sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing caseCheck)
 sloshsph_add_test_suite(testSolver solver sphModels sphPostProcessing)
+
+# The foreign corpus: sphDictionary over the system/ dictionaries of OpenFOAM's example cases. Only
+# where Debian's openfoam-examples is installed (it is no build dependency); label openfoamExamples.
+set(SLOSHSPH_OPENFOAM_EXAMPLES "/usr/share/doc/openfoam-examples/examples" CACHE PATH
+    "OpenFOAM's example cases (Debian's openfoam-examples), read by tests/openfoamExamples/runCompatibility")
+if(IS_DIRECTORY "${SLOSHSPH_OPENFOAM_EXAMPLES}")
+  add_test(NAME openfoamExamplesCompatibility
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoamExamples/runCompatibility
+                   -sphDictionary ${PROJECT_SOURCE_DIR}/platforms/bin/sphDictionary -examples ${SLOSHSPH_OPENFOAM_EXAMPLES})
+  set_tests_properties(openfoamExamplesCompatibility PROPERTIES LABELS openfoamExamples TIMEOUT 1200)
+else()
+  message(STATUS "openfoam-examples is not installed (${SLOSHSPH_OPENFOAM_EXAMPLES}): "
+                 "tests/openfoamExamples/runCompatibility is not a test (apt-get install openfoam-examples)")
+endif()
 
 # The Google Benchmark program (speed is measured there, never asserted in a test).
 if(SLOSHSPH_BUILD_BENCHMARKS)
@@ -35,7 +49,7 @@ endif()
 
 # Suites that run the applications need them built first.
 foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticles" "testApplications:sphDictionary"
-             "testApplications:sphFlow" "testApplications:sphListTimes" "testApplications:setParticleFields" "testSolver:sphFlow" "testApplications:energyBudget")
+             "testApplications:sphFlow" "testApplications:sphListTimes" "testApplications:sphCheckCase" "testApplications:setParticleFields" "testSolver:sphFlow" "testApplications:energyBudget")
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 suite)
   list(GET parts 1 app)

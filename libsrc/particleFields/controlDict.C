@@ -66,8 +66,10 @@ ControlDict ControlDict::read(const fs::path& caseDir)
     }
     c.writeOptions.format = parseWriteFormat(d.getWordFromOr("writeFormat", {"ascii", "binary"}, "ascii"));
     c.writeOptions.precision = static_cast<int>(d.getLabelOr("writePrecision", 6));
-    // Compressed output is not supported: only the "off" spellings are accepted.
-    d.getWordFromOr("writeCompression", {"off", "no", "uncompressed"}, "off");
+    // OpenFOAM's spellings of a switch, and its own compressed/uncompressed.
+    const std::string compression = d.getWordFromOr(
+        "writeCompression", {"on", "off", "yes", "no", "true", "false", "compressed", "uncompressed"}, "off");
+    c.writeOptions.compressed = compression == "on" || compression == "yes" || compression == "true" || compression == "compressed";
     c.timeFormat.kind = parseTimeFormat(d.getWordFromOr("timeFormat", {"general", "fixed", "scientific"}, "general"));
     c.timeFormat.precision = static_cast<int>(d.getLabelOr("timePrecision", 6));
     c.purgeWrite = static_cast<int>(d.getLabelOr("purgeWrite", 0));

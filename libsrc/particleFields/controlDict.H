@@ -3,7 +3,7 @@
 //   startFrom startTime|latestTime|firstTime; startTime 0; stopAt endTime|writeNow|noWriteNow|nextWrite;
 //   endTime 1; deltaT 1e-4 (the first step's upper bound); maxDeltaT (optional);
 //   writeControl timeStep|runTime|adjustableRunTime; writeInterval 0.05 (steps for timeStep);
-//   writeFormat ascii|binary; writePrecision 6; timeFormat general|fixed|scientific; timePrecision 6;
+//   writeFormat ascii|binary; writePrecision 6; writeCompression off|on (field files as name.gz); timeFormat general|fixed|scientific; timePrecision 6;
 //   purgeWrite 0; runTimeModifiable yes; logInterval 100 (steps between progress lines);
 //   maxCFL 1; maxViscousNumber 0.125; maxDiffusionNumber 0.125 (deltaLES density diffusion);
 //   maxForceNumber 0.25; minDeltaTFraction 1e-3;

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <ostream>
 #include <regex>
 #include <sstream>
@@ -228,8 +229,15 @@ private:
         std::size_t end = start;
         if (text_.compare(start, 2, "${") == 0)
         {
-            end = text_.find('}', start);
-            if (end == std::string::npos) fail(line_, "unterminated macro '${': missing '}'");
+            // Braces balanced: ${_${FOAM_EXECUTABLE}} is one macro whose name holds another.
+            int open = 0;
+            for (; end < text_.size(); ++end)
+            {
+                if (text_[end] == '{') ++open;
+                if (text_[end] == '}' && --open == 0) break;
+                if (text_[end] == '\n') break;  // a macro name never spans lines
+            }
+            if (end >= text_.size() || text_[end] != '}') fail(line_, "unterminated macro '${': missing '}'");
             ++end;
         }
         else
@@ -346,16 +354,6 @@ private:
 
 bool isGzipped(const fs::path& file) { return file.extension() == ".gz"; }
 
-// `file` itself, else `file`.gz when only the compressed one exists (OpenFOAM reads either).
-fs::path plainOrGzipped(const fs::path& file)
-{
-    std::error_code ec;
-    if (fs::exists(file, ec) || isGzipped(file)) return file;
-    fs::path gzipped = file;
-    gzipped += ".gz";
-    return fs::is_regular_file(gzipped, ec) ? gzipped : file;
-}
-
 std::string readGzippedText(const fs::path& file, const std::string& where, int fromLine)
 {
     gzFile in = gzopen(file.c_str(), "rb");
@@ -390,6 +388,22 @@ std::string readFileText(const fs::path& file, const std::string& fromFile, int 
     text << in.rdbuf();
     return text.str();
 }
+
+} // namespace
+
+fs::path plainOrGzipped(const fs::path& file)
+{
+    std::error_code ec;
+    if (fs::exists(file, ec) || isGzipped(file)) return file;
+    fs::path gzipped = file;
+    gzipped += ".gz";
+    return fs::is_regular_file(gzipped, ec) ? gzipped : file;
+}
+
+std::string readTextFile(const fs::path& file) { return readFileText(file, "", 0); }
+
+namespace
+{
 
 // std::regex matches by recursion: about one level per character of the keyword, times more for each
 // group and alternative of the pattern (measured with an 8 MB stack: "(a|b)*" overflows near 12000
@@ -685,6 +699,121 @@ private:
         return word.substr(1);
     }
 
+    // The name a $macro token looks up, with the variables inside it expanded (${_${FOAM_EXECUTABLE}}:
+    // "_" and the value of FOAM_EXECUTABLE), to nothing where undefined, as OpenFOAM expands them.
+    std::string lookupPath(const Source& src, const Dictionary& scope, const Token& t) const
+    {
+        const std::string path = macroPath(t.text);
+        return path.find('$') == std::string::npos ? path : expandVariables(src, scope, path, t, true, 0);
+    }
+
+    // $name and ${name} in `text` (a macro name, an #include file name): the value of an entry of one
+    // token in `scope` or an enclosing one, else the environment variable, else for FOAM_CASE the case
+    // directory (OpenFOAM's applications set it), else nothing when allowEmpty, else an error.
+    std::string expandVariables(const Source& src, const Dictionary& scope, const std::string& text, const Token& t,
+                                bool allowEmpty, int level) const
+    {
+        if (level >= maxNestingDepth)
+            throw IOError(src.file, t.line, t.text,
+                          "variables nested deeper than " + std::to_string(maxNestingDepth) + " levels in '" +
+                              shortened(t.text) + "': expected at most " + std::to_string(maxNestingDepth) +
+                              " levels of ${...}");
+        std::string out;
+        for (std::size_t i = 0; i < text.size();)
+        {
+            if (text[i] != '$')
+            {
+                out += text[i++];
+                continue;
+            }
+            std::string name;
+            if (i + 1 < text.size() && text[i + 1] == '{')
+            {
+                std::size_t j = i + 1;
+                for (int open = 0; j < text.size(); ++j)
+                {
+                    if (text[j] == '{') ++open;
+                    if (text[j] == '}' && --open == 0) break;
+                }
+                if (j >= text.size())
+                    throw IOError(src.file, t.line, t.text, "unterminated '${' in '" + text + "': missing '}'");
+                name = expandVariables(src, scope, text.substr(i + 2, j - i - 2), t, allowEmpty, level + 1);
+                i = j + 1;
+            }
+            else
+            {
+                std::size_t j = i + 1;
+                while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+                name = text.substr(i + 1, j - i - 1);
+                i = j;
+                if (name.empty())
+                {
+                    out += '$';  // a lone '$' is kept
+                    continue;
+                }
+            }
+            if (const Entry* e = lookupMacro(scope, name); e && !e->isDict() && e->value.size() == 1)
+                out += e->value[0].text;
+            else if (const std::optional<std::string> value = environmentValue(src, name))
+                out += *value;
+            else if (!allowEmpty)
+                throw IOError(src.file, t.line, t.text,
+                              "undefined variable '$" + name + "' in '" + text +
+                                  "': expected an entry of one value or an environment variable of that name");
+        }
+        return out;
+    }
+
+    // The environment variable `name`; FOAM_CASE, which OpenFOAM's applications set, defaults to the
+    // case directory of the file being read.
+    std::optional<std::string> environmentValue(const Source& src, const std::string& name) const
+    {
+        if (const char* value = std::getenv(name.c_str())) return std::string(value);
+        if (name == "FOAM_CASE")
+            if (const fs::path caseDir = caseDirOf(src); !caseDir.empty()) return caseDir.string();
+        return std::nullopt;
+    }
+
+    // A dictionary's entries as the tokens that would write them ("k v; d { ... }"), for a dictionary
+    // macro used inside a list.
+    static void appendEntryTokens(const Dictionary& dict, int line, std::vector<Token>& out)
+    {
+        for (const Entry& e : dict.entries_)
+        {
+            Token key;
+            key.line = line;
+            if (isPattern(e.keyword))
+            {
+                key.kind = Token::Kind::string;
+                for (std::size_t i = 1; i + 1 < e.keyword.size(); ++i)
+                    if (!(e.keyword[i] == '\\' && e.keyword[i + 1] == '"')) key.text += e.keyword[i];
+            }
+            else
+            {
+                key.text = e.keyword;
+            }
+            out.push_back(key);
+            if (e.isDict())
+            {
+                out.push_back(punctuationToken('{'));
+                out.back().line = line;
+                appendEntryTokens(*e.dict, line, out);
+                out.push_back(punctuationToken('}'));
+            }
+            else
+            {
+                for (Token copy : e.value)
+                {
+                    copy.begin = copy.end = -1;
+                    copy.line = line;
+                    out.push_back(std::move(copy));
+                }
+                out.push_back(punctuationToken(';'));
+            }
+            out.back().line = line;
+        }
+    }
+
     // Entries until the closing '}' (opener set) or the end of the text; returns the end of the '}'.
     long parseBody(Source& src, Dictionary& dict, const Token* opener)
     {
@@ -790,11 +919,12 @@ private:
                     throw IOError(src.file, t.line, keyword,
                                   "found ';' before the " + unclosed() + " was closed with '" +
                                       std::string(1, closerOf(open.back()->text[0])) + "'");
-                // Outside brackets '{' is only the "N{value}" of a uniform list; anything else means a
-                // ';' is missing before a sub-dictionary.
+                // Outside brackets '{' is the "N{value}" of a uniform list, or a dictionary inside a value
+                // when a ';' follows its '}' ("div(phi,Yi_h) Gauss multivariateSelection { ... };", as
+                // OpenFOAM reads it); anything else means a ';' is missing before a sub-dictionary.
                 const bool uniformList = lastWritten && lastWritten->kind == Token::Kind::number &&
                                          lastWritten->isInteger && lastWritten->end == t.begin;
-                if (c == '{' && open.empty() && !uniformList)
+                if (c == '{' && open.empty() && !uniformList && !bracesEndValue(src))
                     throw IOError(src.file, t.line, keyword,
                                   "missing ';' after the value of keyword '" + entry.keyword + "' (found '{')");
                 if (c == '(' || c == '[' || c == '{')
@@ -828,7 +958,7 @@ private:
             }
             else if (t.kind == Token::Kind::word && t.text.size() > 1 && t.text[0] == '$')
             {
-                substituteMacro(src, scope, entry, t, open.empty());
+                substituteMacro(src, scope, entry, t, open);
             }
             else
             {
@@ -839,21 +969,77 @@ private:
         }
     }
 
-    void substituteMacro(Source& src, const Dictionary& scope, Entry& entry, const Token& t, bool outsideBrackets)
+    // True when the '{' just taken from `src` is closed by a '}' that a ';' follows.
+    static bool bracesEndValue(const Source& src)
+    {
+        int open = 1;
+        for (std::size_t k = src.pos; k < src.tokens.size(); ++k)
+        {
+            const Token& t = src.tokens[k];
+            if (isPunct(t, '{')) ++open;
+            if (isPunct(t, '}') && --open == 0) return k + 1 < src.tokens.size() && isPunct(src.tokens[k + 1], ';');
+        }
+        return false;
+    }
+
+    // `open`: the brackets of the value not yet closed.
+    void substituteMacro(Source& src, const Dictionary& scope, Entry& entry, const Token& t,
+                         const std::vector<const Token*>& open)
     {
         const std::string keyword = childName(scope.name_, entry.keyword);
-        const Entry* source = lookupMacro(scope, macroPath(t.text));
+        const std::string path = lookupPath(src, scope, t);
+        // Where a keyword goes in a dictionary written inside a list: "( disk1 { ${_disk1} type x; } )".
+        const bool atKeyword = !open.empty() && open.back()->text[0] == '{' && !entry.value.empty() &&
+                               (isPunct(entry.value.back(), '{') || isPunct(entry.value.back(), ';') ||
+                                isPunct(entry.value.back(), '}'));
+        const Entry* source = lookupMacro(scope, path);
+        if (!source && atKeyword)
+        {
+            warnUndefinedAtKeyword(src, t, path);
+            return;
+        }
         if (!source)
+        {
+            // OpenFOAM falls back to the environment for a name no entry has ($FOAM_CASE).
+            if (const std::optional<std::string> value = environmentValue(src, path))
+            {
+                const std::string from = "<environment variable " + path + ">";
+                for (Token copy : Tokenizer(*value, from).run().tokens)
+                {
+                    copy.begin = copy.end = -1;
+                    copy.line = t.line;
+                    entry.value.push_back(std::move(copy));
+                }
+                return;
+            }
             throw IOError(src.file, t.line, keyword,
-                          "undefined macro '" + t.text + "': no earlier entry '" + macroPath(t.text) +
-                              "' in this scope or an enclosing one");
+                          "undefined macro '" + t.text + "': no earlier entry '" + path +
+                              "' in this scope or an enclosing one, and no environment variable of that name");
+        }
+        if (source->isDict() && !open.empty())
+        {
+            // Inside a list, OpenFOAM writes the dictionary out: its entries where a keyword goes, else
+            // the dictionary in braces, a list element.
+            const int levels = static_cast<int>(open.size()) + (atKeyword ? 0 : 1) + depthOf(*source->dict);
+            if (levels > maxNestingDepth)
+                throw IOError(src.file, t.line, keyword,
+                              "the copy of '" + t.text + "' would nest brackets " + std::to_string(levels) +
+                                  " levels deep in the value of keyword '" + entry.keyword + "': expected at most " +
+                                  std::to_string(maxNestingDepth) + " levels of brackets");
+            if (!atKeyword) entry.value.push_back(punctuationToken('{'));
+            appendEntryTokens(*source->dict, t.line, entry.value);
+            if (!atKeyword) entry.value.push_back(punctuationToken('}'));
+            for (std::size_t k = 0; k < entry.value.size(); ++k)
+                if (entry.value[k].line == 0) entry.value[k].line = t.line;
+            return;
+        }
         if (source->isDict())
         {
-            // "b $a;" copies dictionary a; a dictionary cannot be spliced into a list of tokens.
-            if (!entry.value.empty() || entry.isDict() || !outsideBrackets || src.atEnd() || !isPunct(src.peek(), ';'))
+            // "b $a;" copies dictionary a; outside brackets it can only be the whole value.
+            if (!entry.value.empty() || entry.isDict() || src.atEnd() || !isPunct(src.peek(), ';'))
                 throw IOError(src.file, t.line, keyword,
                               "macro '" + t.text + "' names a sub-dictionary: it can only be a whole value, as in '" +
-                                  entry.keyword + " " + t.text + ";'");
+                                  entry.keyword + " " + t.text + ";', or an element of a list");
             checkCopiedDepth(depth_ + 1 + depthOf(*source->dict), src, t, keyword);
             entry.dict = std::make_unique<Dictionary>(*source->dict);
             setNames(*entry.dict, keyword);
@@ -868,23 +1054,29 @@ private:
         }
     }
 
+    // OpenFOAM expands an undefined macro in place of a keyword to nothing (its tutorials leave such
+    // lines for optional settings); a warning, so a misspelled macro does not pass unseen.
+    static void warnUndefinedAtKeyword(const Source& src, const Token& t, const std::string& path)
+    {
+        std::cerr << "--> sloshSPH Warning: undefined macro '" << t.text
+                  << "' in place of a keyword expands to nothing (no earlier entry '" << path
+                  << "' in this scope or an enclosing one)\n    file: " << src.file << " at line " << t.line << ".\n";
+    }
+
     // "$base;" inside a dictionary: merge base's entries here.
     void mergeMacroDict(Source& src, Dictionary& dict, const Token& t)
     {
-        const Entry* source = lookupMacro(dict, macroPath(t.text));
+        const std::string path = lookupPath(src, dict, t);
+        const Entry* source = lookupMacro(dict, path);
         if (!source)
         {
-            // OpenFOAM expands it to nothing (its tutorials leave such lines for optional settings);
-            // a warning, so a misspelled macro does not pass unseen.
-            std::cerr << "--> sloshSPH Warning: undefined macro '" << t.text
-                      << "' in place of a keyword expands to nothing (no earlier entry '" << macroPath(t.text)
-                      << "' in this scope or an enclosing one)\n    file: " << src.file << " at line " << t.line << ".\n";
+            warnUndefinedAtKeyword(src, t, path);
             return;
         }
         if (!source->isDict())
             throw IOError(src.file, t.line, t.text,
                           "macro '" + t.text + "' in place of a keyword must name a sub-dictionary, but '" +
-                              macroPath(t.text) + "' is a value; write 'keyword " + t.text + ";' to copy a value");
+                              path + "' is a value; write 'keyword " + t.text + ";' to copy a value");
         checkCopiedDepth(depth_ + depthOf(*source->dict), src, t, t.text);
         Dictionary copy(*source->dict);  // a copy first: the source may be an entry of `dict` itself
         for (Entry& e : copy.entries_)
@@ -904,11 +1096,14 @@ private:
             if (src.atEnd() || !isWordOrString(src.peek()))
                 throw IOError(src.file, t.line, t.text, "expected a file name after " + t.text);
             const Token& name = src.take();
-            fs::path path = name.text;
+            // "$FOAM_CASE/constant/x": OpenFOAM expands the variables of an include's file name.
+            const std::string fileName =
+                name.text.find('$') == std::string::npos ? name.text : expandVariables(src, dict, name.text, name, false, 0);
+            fs::path path = fileName;
             if (t.text == "#includeEtc")
                 path = Dictionary::etcDir() / path;
-            else if (name.text.compare(0, 1, "<") == 0)
-                path = expandCaseTag(src, t, name);
+            else if (fileName.compare(0, 1, "<") == 0)
+                path = expandCaseTag(src, t, name, fileName);
             else if (path.is_relative())
                 path = src.folder / path;
             path = plainOrGzipped(path);
@@ -919,12 +1114,18 @@ private:
                 std::string message = "cannot open included file '" + name.text + "' (looked for " + path.string();
                 if (t.text == "#includeEtc")
                     message += "): sloshSPH has its own etc/ folder (" + Dictionary::etcDir().string() +
-                               ": $SLOSHSPH_ETC if set, else the installed or the source tree's etc/) and does not read OpenFOAM's";
+                               ": $SLOSHSPH_ETC if set, else the installed or the source tree's etc/) and does not read OpenFOAM's etc/, by design: "
+                               "copy what the case needs from OpenFOAM's etc/ into the case and #include it";
                 else
                     message += " and " + path.string() + ".gz)";
                 throw IOError(src.file, t.line, t.text, message);
             }
             includeFile(src, dict, t, path);
+            return;
+        }
+        if (t.text == "#includeFunc")
+        {
+            includeFunction(src, dict, t);
             return;
         }
         if (t.text == "#remove")
@@ -953,7 +1154,7 @@ private:
         }
         throw IOError(src.file, t.line, t.text,
                       "unknown directive '" + t.text +
-                          "'; supported are #include, #includeIfPresent (#sinclude), #includeEtc and #remove");
+                          "'; supported are #include, #includeIfPresent (#sinclude), #includeEtc, #includeFunc and #remove");
     }
 
     // The case directory: the parent of the nearest system/ or constant/ folder above `folder`.
@@ -966,20 +1167,27 @@ private:
         return {};
     }
 
-    // <case>/x, <system>/x, <constant>/x: OpenFOAM's tags for the case's folders.
-    fs::path expandCaseTag(const Source& src, const Token& directive, const Token& name) const
+    // The case of the file being read, else of the file first read (an etc/ file's includer); empty
+    // when neither is inside a system/ or constant/ folder.
+    fs::path caseDirOf(const Source& src) const
     {
-        const std::string& text = name.text;
+        fs::path caseDir = caseDirAbove(src.folder);
+        // The chain's first entry is a canonical path only when a file was read (not parsed text).
+        if (caseDir.empty() && !includeChain_.empty() && fs::path(includeChain_.front()).is_absolute())
+            caseDir = caseDirAbove(fs::path(includeChain_.front()).parent_path());
+        return caseDir;
+    }
+
+    // <case>/x, <system>/x, <constant>/x: OpenFOAM's tags for the case's folders.
+    fs::path expandCaseTag(const Source& src, const Token& directive, const Token& name, const std::string& text) const
+    {
         const std::size_t close = text.find('>');
         const std::string tag = close == std::string::npos ? text : text.substr(0, close + 1);
         if (tag != "<case>" && tag != "<system>" && tag != "<constant>")
             throw IOError(src.file, name.line, directive.text,
                           "unknown tag '" + tag + "' in the file name '" + text +
                               "': expected <case>, <system> or <constant>");
-        fs::path caseDir = caseDirAbove(src.folder);
-        // The chain's first entry is a canonical path only when a file was read (not parsed text).
-        if (caseDir.empty() && !includeChain_.empty() && fs::path(includeChain_.front()).is_absolute())
-            caseDir = caseDirAbove(fs::path(includeChain_.front()).parent_path());
+        const fs::path caseDir = caseDirOf(src);
         if (caseDir.empty())
             throw IOError(src.file, name.line, directive.text,
                           "cannot resolve '" + tag + "' in '" + text +
@@ -1023,6 +1231,81 @@ private:
         includeChain_.push_back(id);
         parseText(text, path.string(), dict, false, true);
         includeChain_.pop_back();
+    }
+
+    // #includeFunc name or name(a, b, key=value): OpenFOAM's function object files. The file `name` is
+    // looked for in the case's system/, then under sloshSPH's etc/caseDicts/postProcessing (never
+    // OpenFOAM's etc/); its entries become the sub-dictionary "name(...)" here, with positional
+    // arguments as field/fields and key=value ones as entries, as OpenFOAM sets them.
+    void includeFunction(Source& src, Dictionary& dict, const Token& t)
+    {
+        if (src.atEnd() || !isWordOrString(src.peek()))
+            throw IOError(src.file, t.line, t.text, "expected a function name after #includeFunc, as in '#includeFunc probes'");
+        const Token& call = src.take();
+        const std::string& text = call.text;
+        const std::size_t paren = text.find('(');
+        const std::string name = text.substr(0, paren);
+        std::vector<std::string> positional;
+        std::vector<std::pair<std::string, std::string>> named;
+        if (paren != std::string::npos)
+        {
+            if (text.back() != ')')
+                throw IOError(src.file, call.line, t.text, "expected 'name(arguments)' after #includeFunc, found '" + text + "'");
+            std::stringstream in(text.substr(paren + 1, text.size() - paren - 2));
+            for (std::string argument; std::getline(in, argument, ',');)
+            {
+                const auto first = argument.find_first_not_of(" \t"), last = argument.find_last_not_of(" \t");
+                if (first == std::string::npos) continue;
+                argument = argument.substr(first, last - first + 1);
+                const std::size_t equals = argument.find('=');
+                if (equals == std::string::npos) positional.push_back(argument);
+                else named.emplace_back(argument.substr(0, equals), argument.substr(equals + 1));
+            }
+        }
+        const fs::path caseDir = caseDirOf(src);
+        const fs::path inCase = caseDir.empty() ? fs::path() : plainOrGzipped(caseDir / "system" / name);
+        const fs::path etcFunctions = Dictionary::etcDir() / "caseDicts" / "postProcessing";
+        std::error_code ec;
+        fs::path path;
+        if (!inCase.empty() && fs::is_regular_file(inCase, ec))
+            path = inCase;
+        else if (fs::is_directory(etcFunctions, ec))
+            for (const auto& e : fs::recursive_directory_iterator(etcFunctions, ec))
+                if (e.is_regular_file() && e.path().filename() == name)
+                {
+                    path = e.path();
+                    break;
+                }
+        if (path.empty())
+            throw IOError(src.file, call.line, t.text,
+                          "cannot find the function object file '" + name + "' of '#includeFunc " + text + "' (looked for " +
+                              (inCase.empty() ? std::string("system/") + name + " of the case" : inCase.string()) + " and under " +
+                              etcFunctions.string() + "): sloshSPH does not read OpenFOAM's etc/, where OpenFOAM keeps its "
+                              "own function object files, by design; copy the file into the case's system/");
+        Entry entry;
+        entry.keyword = text;
+        entry.file = src.file;
+        entry.line = call.line;
+        entry.dict = std::make_unique<Dictionary>(childName(dict.name_, text), path.string(), 1);
+        entry.dict->parent_ = &dict;
+        {
+            const NestingLevel level(depth_, src.file, call.line, t.text, "the #includeFunc of '" + path.string() + "' is");
+            includeFile(src, *entry.dict, t, path);
+        }
+        if (entry.dict->entries_.size() == 1 && entry.dict->entries_[0].keyword == name && entry.dict->entries_[0].isDict())
+        {
+            std::unique_ptr<Dictionary> inner = std::move(entry.dict->entries_[0].dict);
+            entry.dict = std::move(inner);
+        }
+        Dictionary& function = *entry.dict;
+        std::string fields;
+        for (const std::string& f : positional) fields += (fields.empty() ? "" : " ") + f;
+        if (positional.size() == 1) function.set("field", positional[0]);
+        if (!positional.empty()) function.set("fields", "(" + fields + ")");
+        for (const auto& [key, value] : named) function.set(key, value);
+        setNames(function, childName(dict.name_, text));
+        stripSpans(entry);
+        addEntry(dict, std::move(entry));
     }
 };
 

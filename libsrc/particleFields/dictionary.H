@@ -200,6 +200,12 @@ void writeFoamFileFooter(std::ostream& os);
 void writeDictionaryFile(const std::filesystem::path& file, const Dictionary& dict,
                          const FoamFileHeader& header);
 
+// `file` itself, else `file`.gz when only the compressed one exists (OpenFOAM reads either).
+std::filesystem::path plainOrGzipped(const std::filesystem::path& file);
+// The bytes of `file`, decompressed when its name ends in .gz; IOError naming it when it cannot be read
+// (a torn gzip file included).
+std::string readTextFile(const std::filesystem::path& file);
+
 // Levenshtein-nearest of `candidates` to `word` (empty when none is close).
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
 

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <zlib.h>
 
 namespace sph
 {
@@ -26,9 +27,28 @@ constexpr const char* archString = "LSB;label=64;scalar=64";
 
 // Fields are written to a temporary name, flushed to the disk and renamed, so that neither a crash of
 // the process nor one of the machine leaves a half-written file under the field's name.
-template<class WriteBody>
-void writeFile(const fs::path& file, const std::string& className, const FieldWriteOptions& o, WriteBody body)
+// The gzip format (zlib's deflate with a gzip wrapper: windowBits 15 + 16), as OpenFOAM writes name.gz.
+std::string gzipped(const std::string& text, const fs::path& file)
 {
+    z_stream stream{};
+    if (deflateInit2(&stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        throw IOError(file.string(), 0, "", "cannot start zlib's compression");
+    std::string out(deflateBound(&stream, static_cast<uLong>(text.size())), '\0');
+    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+    stream.avail_in = static_cast<uInt>(text.size());
+    stream.next_out = reinterpret_cast<Bytef*>(out.data());
+    stream.avail_out = static_cast<uInt>(out.size());
+    const int status = deflate(&stream, Z_FINISH);
+    out.resize(stream.total_out);
+    deflateEnd(&stream);
+    if (status != Z_STREAM_END) throw IOError(file.string(), 0, "", "zlib's compression failed");
+    return out;
+}
+
+template<class WriteBody>
+void writeFile(const fs::path& plainFile, const std::string& className, const FieldWriteOptions& o, WriteBody body)
+{
+    const fs::path file = o.compressed ? fs::path(plainFile.string() + ".gz") : plainFile;
     const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid());
     // Built in memory and written with POSIX calls: their errno names the cause of a failure exactly.
     std::ostringstream os(std::ios::binary);
@@ -36,7 +56,7 @@ void writeFile(const fs::path& file, const std::string& className, const FieldWr
     header.format = o.format == WriteFormat::binary ? "binary" : "ascii";
     header.className = className;
     header.location = o.location;
-    header.object = file.filename().string();
+    header.object = plainFile.filename().string();
     if (o.format == WriteFormat::binary) header.arch = archString;
     writeFoamFileHeader(os, header);
     os << "\n";
@@ -45,7 +65,7 @@ void writeFile(const fs::path& file, const std::string& className, const FieldWr
     writeFoamFileFooter(os);
     try
     {
-        writeFileDurably(tmp, os.str());
+        writeFileDurably(tmp, o.compressed ? gzipped(os.str(), file) : os.str());
     }
     catch (const IOError&)
     {
@@ -84,14 +104,7 @@ std::string formatScalar(double v, int precision)
 class FieldReader
 {
 public:
-    FieldReader(const fs::path& file) : file_(file.string())
-    {
-        std::ifstream is(file, std::ios::binary);
-        if (!is) throw IOError(file_, 0, "", "cannot open field file");
-        std::ostringstream ss;
-        ss << is.rdbuf();
-        text_ = ss.str();
-    }
+    FieldReader(const fs::path& file) : file_(file.string()), text_(readTextFile(file)) {}
 
     [[noreturn]] void fail(const std::string& what) const { throw IOError(file_, line(), "", what); }
     [[noreturn]] void failAt(int line, const std::string& what) const { throw IOError(file_, line, "", what); }
@@ -309,8 +322,9 @@ void writeParticleSet(const fs::path& dir, const ParticleSet& set, const FieldWr
     for (const auto& [name, v] : set.labelFields()) writeLabelField(dir / name, v, options);
 }
 
-void readFieldFile(const fs::path& file, ParticleSet& set)
+void readFieldFile(const fs::path& named, ParticleSet& set)
 {
+    const fs::path file = plainOrGzipped(named);
     FieldReader in(file);
     const Dictionary header = in.readHeader();
     const Dictionary& foamFile = header.subDict("FoamFile");
@@ -326,7 +340,7 @@ void readFieldFile(const fs::path& file, ParticleSet& set)
                           "unsupported binary layout '" + arch + "', expected '" + archString + "'");
         }
     }
-    const std::string name = file.filename().string();
+    const std::string name = (file.extension() == ".gz" ? file.stem() : file.filename()).string();
     if (className == "scalarField")
     {
         set.scalarField(name) = readList<double, 1>(in, binary, [](FieldReader& r) { return r.readNumber(); });
@@ -358,7 +372,15 @@ ParticleSet readParticleSet(const fs::path& dir)
         if (e.is_regular_file() && n.find(".tmp.") == std::string::npos && n[0] != '.') files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) readFieldFile(f, set);
+    for (const auto& f : files)
+    {
+        // U and U.gz both: which one holds the field is not for a reader to guess.
+        if (f.extension() == ".gz" && std::binary_search(files.begin(), files.end(), fs::path(f).replace_extension()))
+            throw IOError(f.string(), 0, "",
+                          "both " + f.stem().string() + " and " + f.filename().string() +
+                              " are in the folder: expected one file per field, compressed or not");
+        readFieldFile(f, set);
+    }
     try { set.checkSizes(); }
     catch (const std::exception& e) { throw IOError(dir.string(), 0, "", e.what()); }
     return set;

@@ -1084,3 +1084,133 @@ TEST_F(DictionaryFiles, IncludeEtcOfAnOpenFoamFileSaysSloshSphHasItsOwnEtc)
     EXPECT_TRUE(contains(e.message(), "sloshSPH has its own etc/")) << e.what();
     EXPECT_TRUE(contains(e.message(), "does not read OpenFOAM's")) << e.what();
 }
+
+// OpenFOAM's samplingDebug (squareBend): a dictionary macro where a keyword goes in a dictionary that is
+// a list element, without ';', and a dictionary macro as a list element of its own.
+TEST_F(DictionaryFiles, DictionaryMacroInsideAListElement)
+{
+    const Dictionary d = Dictionary::parse("_disk1\n{\n    surfaceType disk;\n    origin (-0.1 -0.05 0);\n"
+                                           "    \"(a|b)\" 1;\n    inner { r 2; }\n}\n"
+                                           "surfaces\n(\n    disk1\n    {\n        ${_disk1}\n        type distanceSurface;\n    }\n"
+                                           "    plain\n    {\n        $_disk1;\n    }\n    $_disk1\n);\n",
+                                           "samplingDebug");
+    const std::string expected = "(disk1 {surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;} type distanceSurface;} "
+                                 "plain {surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;};} "
+                                 "{surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;}})";
+    // Compared through the writer (its spacing rules are tested elsewhere).
+    EXPECT_TRUE(contains(d.str(), "surfaces " + expected + ";")) << d.str();
+    // Outside a list a dictionary macro is still only a whole value.
+    const IOError e = parseError("a { x 1; }\nb 1 $a;\n");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(contains(e.message(), "names a sub-dictionary")) << e.what();
+    // An undefined macro where a keyword goes in a listed dictionary expands to nothing, as at the top.
+    ::testing::internal::CaptureStderr();
+    const Dictionary u = Dictionary::parse("l ( x { $nothing; y 1; } );\n");
+    const std::string warnings = ::testing::internal::GetCapturedStderr();
+    EXPECT_TRUE(contains(u.str(), "l (x {y 1;});")) << u.str();
+    EXPECT_TRUE(contains(warnings, "'$nothing'")) << warnings;
+    // The copy counts against the bracket limit (256): d holds 254 levels, copied two brackets deep.
+    std::string deep = "d ";
+    for (int i = 0; i < 255; ++i) deep += "{ k ";
+    deep += "1;";
+    for (int i = 0; i < 255; ++i) deep += " }";
+    const IOError tooDeep = parseError(deep + "\nl ( ( $d ) );\n");
+    EXPECT_TRUE(contains(tooDeep.message(), "levels deep")) << tooDeep.what();
+}
+
+// OpenFOAM's ${_disk1} written at keyword position without ';' in a dictionary (not a list).
+TEST_F(DictionaryFiles, DictionaryMacroAtKeywordPositionWithoutSemicolon)
+{
+    const Dictionary d = Dictionary::parse("_plane { type plane; }\nplane1\n{\n    ${_plane}\n    bounds (0 1);\n}\n");
+    EXPECT_EQ(d.subDict("plane1").getWord("type"), "plane");
+    EXPECT_EQ(d.subDict("plane1").getScalarList("bounds"), (std::vector<double>{0, 1}));
+}
+
+// OpenFOAM's lumpedPointMotion/building/steady: ${_${FOAM_EXECUTABLE}} picks the settings of the
+// application running; the inner name is an entry, else an environment variable, else nothing.
+TEST_F(DictionaryFiles, EnvironmentVariableInsideAMacroName)
+{
+    const std::string text = "_simpleFoam\n{\n    endTime 500;\n}\n_pimpleFoam\n{\n    endTime 2;\n}\n"
+                             "endTime 1;\n${_${FOAM_EXECUTABLE}};\n#remove (_simpleFoam _pimpleFoam)\n";
+    ::setenv("FOAM_EXECUTABLE", "simpleFoam", 1);
+    EXPECT_EQ(Dictionary::parse(text).getLabel("endTime"), 500);
+    ::setenv("FOAM_EXECUTABLE", "pimpleFoam", 1);
+    EXPECT_EQ(Dictionary::parse(text).getLabel("endTime"), 2);
+    // An entry of the same name comes before the environment.
+    EXPECT_EQ(Dictionary::parse("FOAM_EXECUTABLE simpleFoam;\n" + text).getLabel("endTime"), 500);
+    ::unsetenv("FOAM_EXECUTABLE");
+    // Unset: ${_} is an undefined macro at keyword position, so nothing (with a warning).
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(Dictionary::parse(text).getLabel("endTime"), 1);
+    EXPECT_TRUE(contains(::testing::internal::GetCapturedStderr(), "${_${FOAM_EXECUTABLE}}"));
+    // Inside a value: $name not in the dictionary is the environment variable, as in OpenFOAM.
+    ::setenv("SLOSHSPH_TEST_VALUE", "(1 2)", 1);
+    EXPECT_EQ(Dictionary::parse("a $SLOSHSPH_TEST_VALUE;\nb ${SLOSHSPH_TEST_VALUE};\n").getScalarList("b"),
+              (std::vector<double>{1, 2}));
+    ::unsetenv("SLOSHSPH_TEST_VALUE");
+    const IOError e = parseError("\na $SLOSHSPH_TEST_VALUE;\n");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(contains(e.message(), "no environment variable")) << e.what();
+    // The nesting limit holds for variables inside names too.
+    std::string nested = "x";
+    for (int i = 0; i < 300; ++i) nested = "${" + nested + "}";
+    const IOError deep = parseError("a 1;\n" + nested + ";\n");
+    EXPECT_TRUE(contains(deep.message(), "nested deeper than 256")) << deep.what();
+}
+
+// $FOAM_CASE in an #include file name: the environment variable, else the case directory, which
+// OpenFOAM's applications set it to.
+TEST_F(DictionaryFiles, FoamCaseInAnIncludeFileName)
+{
+    write("case/constant/extra", "fromConstant 3;\n");
+    const fs::path file = write("case/system/controlDict", "#include \"$FOAM_CASE/constant/extra\"\n"
+                                                           "#include \"${FOAM_CASE}/constant/extra\"\n"
+                                                           "where $FOAM_CASE;\n");
+    ::unsetenv("FOAM_CASE");
+    const Dictionary d = Dictionary::read(file);
+    EXPECT_EQ(d.getLabel("fromConstant"), 3);
+    EXPECT_EQ(fs::path(d.getWord("where")), fs::absolute(dir_ / "case").lexically_normal());
+    ::setenv("FOAM_CASE", (dir_ / "elsewhere").c_str(), 1);
+    write("elsewhere/constant/extra", "fromConstant 4;\n");
+    EXPECT_EQ(Dictionary::read(file).getLabel("fromConstant"), 4);
+    ::unsetenv("FOAM_CASE");
+    const IOError e = parseError("#include \"$NOT_SET_ANYWHERE/x\"\n");
+    EXPECT_TRUE(contains(e.message(), "undefined variable '$NOT_SET_ANYWHERE'")) << e.what();
+}
+
+// OpenFOAM's multivariateSelection (fireFoam fvSchemes): a dictionary inside a value, closed by ';'.
+TEST_F(DictionaryFiles, DictionaryInsideAValue)
+{
+    const Dictionary d = Dictionary::parse("divSchemes\n{\n    div(phi,Yi_h) Gauss multivariateSelection\n    {\n"
+                                           "        Yi limitedLinear01 1;\n        h limitedLinear 1;\n    };\n    b 1;\n}\n");
+    EXPECT_EQ(d.subDict("divSchemes").entry("div(phi,Yi_h)").value.size(), 13u);
+    EXPECT_EQ(d.subDict("divSchemes").getLabel("b"), 1);
+    // Without the ';' after '}' it is still a missing ';' before a sub-dictionary.
+    const IOError e = parseError("a 1\nb { c 2; }\n");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(contains(e.message(), "missing ';' after the value of keyword 'a'")) << e.what();
+}
+
+// #includeFunc: the function object file from the case's system/ (OpenFOAM's BenardCells), with
+// positional and named arguments; one that only OpenFOAM's etc/ has is refused, saying so.
+TEST_F(DictionaryFiles, IncludeFuncReadsTheCasesFunctionFile)
+{
+    write("case/system/probes", "type probes;\nprobeLocations ((0 0 0));\n");
+    write("case/system/streamlines", "streamlines\n{\n    type streamLine;\n}\n");
+    const fs::path file = write("case/system/controlDict", "functions\n{\n    #includeFunc probes\n"
+                                                           "    #includeFunc probes(U, p, name=pr)\n"
+                                                           "    #includeFunc \"streamlines\"\n}\n");
+    const Dictionary d = Dictionary::read(file);
+    const Dictionary& f = d.subDict("functions");
+    EXPECT_EQ(f.subDict("probes").getWord("type"), "probes");
+    EXPECT_FALSE(f.subDict("probes").found("fields"));
+    const Dictionary& withArguments = f.subDict("probes(U, p, name=pr)");
+    EXPECT_EQ(withArguments.getWordList("fields"), (std::vector<std::string>{"U", "p"}));
+    EXPECT_EQ(withArguments.getWord("name"), "pr");
+    EXPECT_EQ(f.subDict("streamlines").getWord("type"), "streamLine");  // the file's own sub-dictionary
+    const fs::path missing = write("case/system/other", "\n#includeFunc MachNo\n");
+    const IOError e = ioErrorOf([&] { Dictionary::read(missing); });
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(contains(e.message(), "'MachNo'")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "does not read OpenFOAM's etc/")) << e.what();
+}

@@ -1,1 +1,1 @@
-sloshsph_add_application(sphFlow LIBS sphModels sphPostProcessing)
+sloshsph_add_application(sphFlow LIBS sphModels sphPostProcessing caseCheck)

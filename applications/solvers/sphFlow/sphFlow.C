@@ -3,6 +3,7 @@
 // system/{controlDict,sphSchemes} and the start time folder; writes time folders and the function
 // objects' output.
 #include "application.H"
+#include "caseCheck.H"
 #include "caseProperties.H"
 #include "controlDict.H"
 #include "energyFunctionObject.H"
@@ -48,122 +49,18 @@ void installStopHandlers()
     sigaction(SIGTERM, &action, nullptr);
 }
 
-struct StartPoint
-{
-    double time = 0;
-    std::string name;
-    long index = 0;
-    ParticleSet fluid;
-    // Sets no model acts on yet (every set but fluid), written back unchanged into every time folder.
-    std::vector<ParticleSet> carriedSets;
-    ChannelArray works{};
-    EnergyState E0;
-    bool hasEnergyReference = false;
-};
-
-// True when some time format (general, fixed or scientific, 1 to 17 digits) prints `value` as `name`:
-// the folder is named after that time, whatever timeFormat wrote it.
-bool printsAs(double value, const std::string& name)
-{
-    for (const TimeFormatKind kind : {TimeFormatKind::general, TimeFormatKind::fixed, TimeFormatKind::scientific})
-        for (int precision = 1; precision <= 17; ++precision)
-            if (timeName(value, TimeFormat{kind, precision}) == name) return true;
-    return false;
-}
-
-// A run starts from what a solver or blockParticles wrote: uniform/time is always there, and its value
-// is the time its folder is named after (else the run would restart at another time and overwrite
-// the folders of that time).
-void checkUniformTime(const fs::path& uniform, const Dictionary& u, const TimeDir& folder)
-{
-    const double value = u.getScalar("value");
-    if (!printsAs(value, folder.name) && findTime({folder}, value) == nullptr)
-    {
-        std::ostringstream os;
-        os << std::setprecision(17) << "value " << value << " is not the time of its folder " << folder.name
-           << ": expected a value that prints as " << folder.name << " (a folder renamed or copied by hand?)";
-        throw IOError(uniform.string(), u.entry("value").line, "value", os.str());
-    }
-}
-
-StartPoint readStart(const fs::path& caseDir, const ControlDict& control, const Tank& tank)
-{
-    recoverInterruptedWrites(caseDir);
-    const auto times = listTimes(caseDir);
-    if (times.empty()) throw IOError(caseDir.string(), 0, "", "no time folder to start from (run blockParticles first)");
-    TimeDir chosen = times.front();
-    if (control.startFrom == ControlDict::StartFrom::latestTime) chosen = times.back();
-    else if (control.startFrom == ControlDict::StartFrom::startTime)
-    {
-        // By value, not by a printed name: startTime 2e-7 is folder 2e-07, never 0.
-        const TimeDir* match = findTime(times, control.startTime);
-        if (!match)
-        {
-            std::ostringstream os;
-            os << "no time folder for startTime " << std::setprecision(17) << control.startTime;
-            throw IOError(control.file.string(), 0, "startTime", os.str());
-        }
-        chosen = *match;
-    }
-    StartPoint s;
-    s.name = chosen.name;
-    s.time = chosen.value;
-    const auto sets = readTimeFolder(caseDir, chosen.name);
-    bool found = false;
-    for (const auto& set : sets)
-    {
-        if (set.name() == "fluid") { s.fluid = set; found = true; }
-        else s.carriedSets.push_back(set);
-    }
-    if (!found) throw IOError((caseDir / chosen.name).string(), 0, "", "no particle set 'fluid' in the start time folder");
-    for (const char* f : {"U", "rho", "m"})
-        if (!s.fluid.hasScalar(f) && !s.fluid.hasVector(f))
-            throw IOError((caseDir / chosen.name / "fluid").string(), 0, f, "missing field");
-    checkParticleSet(s.fluid, (caseDir / chosen.name / "fluid").string(), &tank);
-    const fs::path uniform = caseDir / chosen.name / "uniform" / "time";
-    // Without it the step index and the integrated works would silently restart from zero.
-    if (!fs::exists(uniform))
-        throw IOError(uniform.string(), 0, "",
-                      "the start time folder " + chosen.name + " has no uniform/time (the exact time, step and "
-                      "works a run continues from; blockParticles and sphFlow write it)");
-    {
-        const Dictionary u = Dictionary::read(uniform);
-        checkUniformTime(uniform, u, chosen);
-        s.time = u.getScalar("value");  // the exact time, not its rounded folder name
-        s.index = u.getLabelOr("index", 0);
-        u.found("name");
-        u.found("deltaT");
-        u.found("deltaT0");
-        if (u.found("energy"))
-        {
-            const SavedEnergy saved = readSavedEnergy(u.subDict("energy"));
-            s.works = saved.works;
-            s.E0 = saved.E0;
-            s.hasEnergyReference = true;
-        }
-        u.checkUnknownKeywords();
-    }
-    // Checked before anything is written: a run with nothing to do would still truncate energy.dat.
-    if (!(control.endTime > s.time))
-    {
-        std::ostringstream os;
-        os << std::setprecision(17) << "endTime " << control.endTime << " is not after the start time " << s.time
-           << " (time folder " << s.name << "): nothing to run";
-        throw IOError(control.file.string(), Dictionary::read(control.file).entry("endTime").line, "endTime", os.str());
-    }
-    return s;
-}
-
 template<int D>
 class Run
 {
 public:
-    Run(const fs::path& caseDir, const Tank& tank) : caseDir_(caseDir)
+    // dryRun: everything read and checked, nothing written (no interrupted write put back, the function
+    // objects built in a scratch folder); dryRunSummary() then says what the run would be.
+    Run(const fs::path& caseDir, const Tank& tank, bool dryRun) : caseDir_(caseDir)
     {
         control_ = ControlDict::read(caseDir);
         FlowSettings settings = readFlowSettings(caseDir, tank);
         settings.timeStep = timeStepControls();
-        start_ = readStart(caseDir, control_, tank);
+        start_ = readStart(caseDir, control_, tank, dryRun ? RecoverWrites::no : RecoverWrites::yes);
         for (const TimeDir& t : listTimes(caseDir)) foldersBeforeRun_.insert(t.name);
         // %.{p}g with p < 17 does not round-trip every double.
         if (control_.writeOptions.format == WriteFormat::ascii && control_.writeOptions.precision < 17)
@@ -171,16 +68,7 @@ public:
                       << control_.writeOptions.precision << ": restarts from ascii time folders are exact only at "
                          "writePrecision 17 (or use writeFormat binary)\n";
         solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);
-        if (settings.schemes.walls.model == WallCondition::Model::fixedParticles)
-        {
-            // The wall particles are the start folder's set `walls`, fixed in the tank's frame.
-            const auto walls = std::find_if(start_.carriedSets.begin(), start_.carriedSets.end(),
-                                            [](const ParticleSet& p) { return p.name() == "walls"; });
-            if (walls == start_.carriedSets.end())
-                throw IOError((caseDir / start_.name).string(), 0, "walls",
-                              "system/sphSchemes' walls use model fixedParticles, and the start folder has no particle set 'walls'");
-            solver_->setWallParticles(*walls);
-        }
+        setWallParticles(*solver_, start_, caseDir);
         solver_->works() = start_.works;
 
         std::cout << "Dimension " << D << ", " << solver_->size() << " particles, rho0 = " << settings.transport.rho0
@@ -190,7 +78,13 @@ public:
                   << carriedSummary()
                   << "Starting from time " << start_.name << " (step " << start_.index << ")\n\n";
 
-        createFunctionObjects();
+        if (dryRun) checkFunctionObjects(control_, start_.name);
+        else createFunctionObjects();
+    }
+
+    std::string dryRunSummary()
+    {
+        return startSummary(*solver_, start_, startTimeStep(*solver_, control_, start_.time));
     }
 
     int run()
@@ -462,11 +356,20 @@ int main(int argc, char** argv)
 {
     return runMain([&] {
         Application app("sphFlow", "Weakly-compressible SPH solver for violent sloshing (standard SPH to delta-LES-SPH ALE).");
+        app.options().add_options()
+            ("dry-run", "read and check the case, print the particles, spacing, start time-step limits and memory; "
+                        "write nothing and take no step");
         if (!app.parse(argc, argv)) return 0;
         const Tank tank = readTank(app.casePath());
+        const bool dryRun = app.has("dry-run");
         int status = 0;
-        if (tank.dimension == 2) status = Run<2>(app.casePath(), tank).run();
-        else status = Run<3>(app.casePath(), tank).run();
+        auto go = [&](auto&& run) {
+            if (!dryRun) return run.run();
+            std::cout << run.dryRunSummary() << "Dry run: the case was read and checked; nothing was written\n";
+            return 0;
+        };
+        if (tank.dimension == 2) status = go(Run<2>(app.casePath(), tank, dryRun));
+        else status = go(Run<3>(app.casePath(), tank, dryRun));
         if (status != 0) return status;
         return app.end();
     });
