@@ -206,8 +206,14 @@ StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, d
 
 double estimatedPeakBytes(std::size_t particles, int dimension)
 {
-    // MEASURED_FIT
-    return 0.0 * static_cast<double>(particles) * dimension;
+    // Peak resident set (GNU time's %M) of sphFlow, deltaALESPH, mirror walls, binary output, one
+    // OpenMP thread, 10 steps and one time folder written, fitted through two sizes each:
+    //   2D:  5 000 particles  9 924 KiB,  80 000 particles  78 164 KiB  ->  5 374 KiB +   932 B/particle
+    //   3D:  7 500 particles 26 280 KiB,  62 500 particles 170 540 KiB  ->  6 607 KiB + 2 686 B/particle
+    // More threads add their stacks; fixed wall particles and function objects a little more.
+    const double base = dimension == 2 ? 5374.0 * 1024 : 6607.0 * 1024;
+    const double perParticle = dimension == 2 ? 932.0 : 2686.0;
+    return base + perParticle * static_cast<double>(particles);
 }
 
 template<int D>

@@ -889,6 +889,7 @@ private:
         std::vector<const Token*> open;  // brackets not yet closed
         const Token* firstWritten = nullptr;
         const Token* lastWritten = nullptr;
+        bool endsAtBrace = false;  // a dictionary inside the value with no ';' after it ends the entry
         auto unclosed = [&]() {
             return "'" + open.back()->text + "' opened at line " + std::to_string(open.back()->line);
         };
@@ -924,7 +925,12 @@ private:
                 // OpenFOAM reads it); anything else means a ';' is missing before a sub-dictionary.
                 const bool uniformList = lastWritten && lastWritten->kind == Token::Kind::number &&
                                          lastWritten->isInteger && lastWritten->end == t.begin;
-                if (c == '{' && open.empty() && !uniformList && !bracesEndValue(src))
+                // OpenFOAM also ends such a value at the '}' (PDRsetFields' simplePipeCage): taken so
+                // when the word before the '{' is on the keyword's line, not a line of its own.
+                const bool dictInValue = c == '{' && open.empty() && !uniformList &&
+                                         (bracesEndValue(src) || (lastWritten && lastWritten->line == key.line));
+                if (dictInValue && !bracesEndValue(src)) endsAtBrace = true;
+                if (c == '{' && open.empty() && !uniformList && !dictInValue)
                     throw IOError(src.file, t.line, keyword,
                                   "missing ';' after the value of keyword '" + entry.keyword + "' (found '{')");
                 if (c == '(' || c == '[' || c == '{')
@@ -953,6 +959,14 @@ private:
                                       "found '" + t.text + "' where '" + std::string(1, closerOf(open.back()->text[0])) +
                                           "' was expected, to close the " + unclosed());
                     open.pop_back();
+                    if (open.empty() && endsAtBrace && !(!src.atEnd() && isPunct(src.peek(), ';')))
+                    {
+                        entry.value.push_back(src.stored(t));
+                        entry.entryBegin = src.span(key.begin);
+                        entry.entryEnd = entry.valueEnd = src.span(t.end);
+                        entry.valueBegin = src.span(firstWritten ? firstWritten->begin : t.begin);
+                        return;
+                    }
                 }
                 entry.value.push_back(src.stored(t));
             }

@@ -2,7 +2,7 @@
 // spacing and each time-step limit at the start (the acoustic one checked against maxCFL h / c0), and
 // is left exactly as it was; a bad dictionary, duplicate ids, a negative mass or a particle outside the
 // tank fail with the file (and line) named.
-#include "programRunner.H"
+#include "smallCase.H"
 #include "fieldIO.H"
 #include "timeFolders.H"
 
@@ -21,48 +21,21 @@
 
 namespace fs = std::filesystem;
 using sph::testing::readFile;
+using sph::testing::folderContents;
+using sph::testing::makeSmallCase;
 using sph::testing::runCaptured;
+using sph::testing::writeDictionary;
 
 namespace
 {
 
 const std::string bin = SLOSHSPH_BIN_DIR;
 
-void writeDict(const fs::path& p, const std::string& text)
-{
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << "FoamFile { version 2.0; format ascii; class dictionary; object " << p.filename().string()
-                     << "; }\n" << text;
-}
+const std::string controlDict = "startFrom latestTime; endTime 0.01; deltaT 1e-3; writeControl adjustableRunTime;"
+                                " writeInterval 0.005; writeFormat binary; maxCFL 0.5;\n"
+                                "functions { energy { type energy; } }\n";
 
-// 2D, 200 particles at dx = 4 mm, deltaALESPH (h = 2 dx), c0 = 10 m/s, nu = 1e-6.
-fs::path makeCase(const std::string& name)
-{
-    const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testSphCheckCase_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    writeDict(dir / "system/blockParticlesDict",
-              "dimension 2; dx 0.004;\n"
-              "tank { min (0 0 0); max (0.08 0.08 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
-              "regions { water { type box; min (0 0 0); max (0.08 0.04 0); } }\n");
-    writeDict(dir / "constant/transportProperties", "rho0 1000; nu 1e-6; c0 10;\n");
-    writeDict(dir / "constant/g", "value (0 -9.81 0);\n");
-    writeDict(dir / "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/deltaALESPH\"\nparticleShifting { Uref 0.6; }\n");
-    writeDict(dir / "system/controlDict", "startFrom latestTime; endTime 0.01; deltaT 1e-3; writeControl adjustableRunTime;"
-                                          " writeInterval 0.005; writeFormat binary; maxCFL 0.5;\n"
-                                          "functions { energy { type energy; } }\n");
-    EXPECT_EQ(sph::testing::runLogged(bin + "/blockParticles -case " + dir.string(), dir / "log.blockParticles"), 0);
-    fs::remove(dir / "log.blockParticles");
-    return dir;
-}
-
-// Every file under `dir` with its bytes, to compare a case before and after.
-std::map<std::string, std::string> folderContents(const fs::path& dir)
-{
-    std::map<std::string, std::string> contents;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) contents[fs::relative(e.path(), dir).string()] = readFile(e.path());
-    return contents;
-}
+fs::path makeCase(const std::string& name) { return makeSmallCase("testSphCheckCase_" + name, controlDict); }
 
 // The number printed after "<limit> <rule>" in the summary; -1 when absent.
 double printedLimit(const std::string& out, const std::string& limit)
@@ -118,8 +91,8 @@ TEST(SphCheckCase, AGoodCasePassesPrintsTheLimitsAndIsLeftAsItWas)
 TEST(SphCheckCase, EveryUnreadableDictionaryIsNamedWithItsLine)
 {
     const fs::path dir = makeCase("badDictionaries");
-    writeDict(dir / "system/extraDict", "a 1;\nb (1 2;\n");
-    writeDict(dir / "constant/other", "c 1\nd { e 2; }\n");
+    writeDictionary(dir / "system/extraDict", "a 1;\nb (1 2;\n");
+    writeDictionary(dir / "constant/other", "c 1\nd { e 2; }\n");
     const auto r = runBeside(bin + "/sphCheckCase -case " + dir.string(), dir);
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_NE(r.out.find((dir / "system/extraDict").string() + " at line 3"), std::string::npos) << r.out;

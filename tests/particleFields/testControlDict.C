@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -89,4 +91,30 @@ TEST_F(ControlDictTest, LatestTimeIgnoresStartTime)
     const sph::ControlDict c = sph::ControlDict::read(case_);
     EXPECT_EQ(c.startFrom, sph::ControlDict::StartFrom::latestTime);
     EXPECT_EQ(c.endTime, 0.2);
+}
+
+// OpenFOAM's writeCompression, in each of its spellings; anything else names the valid ones.
+TEST_F(ControlDictTest, WriteCompressionSwitchesGzippedFieldFiles)
+{
+    for (const auto& [word, compressed] : std::vector<std::pair<std::string, bool>>{
+             {"on", true}, {"yes", true}, {"true", true}, {"compressed", true},
+             {"off", false}, {"no", false}, {"false", false}, {"uncompressed", false}})
+    {
+        writeControlDict("latestTime", "0", "1");
+        std::ofstream(case_ / "system/controlDict", std::ios::app) << "writeCompression " << word << ";\n";
+        EXPECT_EQ(sph::ControlDict::read(case_).writeOptions.compressed, compressed) << word;
+    }
+    writeControlDict("latestTime", "0", "1");
+    EXPECT_FALSE(sph::ControlDict::read(case_).writeOptions.compressed);  // off by default, as OpenFOAM
+    std::ofstream(case_ / "system/controlDict", std::ios::app) << "writeCompression zip;\n";
+    try
+    {
+        sph::ControlDict::read(case_);
+        ADD_FAILURE() << "writeCompression zip was accepted";
+    }
+    catch (const sph::IOError& e)
+    {
+        EXPECT_EQ(e.line(), 6);
+        EXPECT_NE(std::string(e.what()).find("Valid types are"), std::string::npos) << e.what();
+    }
 }

@@ -1185,7 +1185,11 @@ TEST_F(DictionaryFiles, DictionaryInsideAValue)
                                            "        Yi limitedLinear01 1;\n        h limitedLinear 1;\n    };\n    b 1;\n}\n");
     EXPECT_EQ(d.subDict("divSchemes").entry("div(phi,Yi_h)").value.size(), 13u);
     EXPECT_EQ(d.subDict("divSchemes").getLabel("b"), 1);
-    // Without the ';' after '}' it is still a missing ';' before a sub-dictionary.
+    // Without the ';' the entry ends at the '}', as OpenFOAM reads PDRsetFields' simplePipeCage.
+    const Dictionary noSemicolon = Dictionary::parse("div(phi,h) Gauss multivariateSelection\n{\n    h linear;\n}\nb 2;\n");
+    EXPECT_EQ(noSemicolon.entry("div(phi,h)").value.size(), 7u);
+    EXPECT_EQ(noSemicolon.getLabel("b"), 2);
+    // A word on a line of its own before '{' is still a missing ';' before a sub-dictionary.
     const IOError e = parseError("a 1\nb { c 2; }\n");
     EXPECT_EQ(e.line(), 2);
     EXPECT_TRUE(contains(e.message(), "missing ';' after the value of keyword 'a'")) << e.what();

@@ -803,3 +803,65 @@ TEST(CheckParticleSet, OutsideTheTankWallsOnly)
     s.positions()[0] = sph::vector(1 + 2e-9, 0.5, 0);
     checkError(s, &walls);
 }
+
+// -- writeCompression: name.gz, the same bytes once decompressed, read back transparently
+
+TEST_F(FieldIOTest, CompressedFieldsAreGzippedAndReadBackBitExact)
+{
+    const ParticleSet s = sampleSet("fluid");
+    for (const WriteFormat format : {WriteFormat::binary, WriteFormat::ascii})
+    {
+        const fs::path plainDir = dir_ / "plain" / "fluid", gzDir = dir_ / "gz" / "fluid";
+        fs::create_directories(plainDir);
+        fs::create_directories(gzDir);
+        FieldWriteOptions o = format == WriteFormat::binary ? binaryOptions() : asciiOptions(17);
+        sph::writeParticleSet(plainDir, s, o);
+        o.compressed = true;
+        sph::writeParticleSet(gzDir, s, o);
+        for (const char* f : {"positions", "U", "rho", "p", "id"})
+        {
+            EXPECT_FALSE(fs::exists(gzDir / f)) << f;
+            const fs::path gz = gzDir / (std::string(f) + ".gz");
+            ASSERT_TRUE(fs::is_regular_file(gz)) << gz;
+            // The gzip magic bytes, and the decompressed bytes are the plain file's: a gunzipped field
+            // is the file OpenFOAM would have written uncompressed.
+            const std::string bytes = readText(gz);
+            ASSERT_GE(bytes.size(), 2u);
+            EXPECT_EQ(static_cast<unsigned char>(bytes[0]), 0x1f);
+            EXPECT_EQ(static_cast<unsigned char>(bytes[1]), 0x8b);
+            EXPECT_TRUE(sph::readTextFile(gz) == readText(plainDir / f)) << f;
+        }
+        const ParticleSet r = sph::readParticleSet(gzDir);
+        EXPECT_TRUE(r == s);
+        expectBitwiseEqual(s.scalarField("rho"), r.scalarField("rho"));  // ascii at 17 digits is bit-exact too
+        // readFieldFile finds U.gz when asked for U.
+        ParticleSet one;
+        sph::readFieldFile(gzDir / "U", one);
+        EXPECT_TRUE(one.vectorField("U") == s.vectorField("U"));
+        fs::remove_all(dir_ / "plain");
+        fs::remove_all(dir_ / "gz");
+    }
+}
+
+TEST_F(FieldIOTest, AFieldBothPlainAndCompressedIsAnError)
+{
+    const ParticleSet s = sampleSet("fluid");
+    FieldWriteOptions o = binaryOptions();
+    sph::writeParticleSet(dir_, s, o);
+    o.compressed = true;
+    sph::writeScalarField(dir_ / "rho", s.scalarField("rho"), o);
+    const IOError e = expectIOError([&] { sph::readParticleSet(dir_); }, dir_ / "rho.gz");
+    EXPECT_NE(e.message().find("both rho and rho.gz"), std::string::npos) << e.what();
+}
+
+TEST_F(FieldIOTest, ATornCompressedFieldNamesTheFile)
+{
+    FieldWriteOptions o = binaryOptions();
+    o.compressed = true;
+    sph::writeScalarField(dir_ / "p", std::vector<double>(5000, 1.5), o);
+    const std::string bytes = readText(dir_ / "p.gz");
+    writeText(dir_ / "p.gz", bytes.substr(0, bytes.size() / 2));
+    ParticleSet set;
+    const IOError e = expectIOError([&] { sph::readFieldFile(dir_ / "p.gz", set); }, dir_ / "p.gz");
+    EXPECT_NE(e.message().find("cannot decompress"), std::string::npos) << e.what();
+}
