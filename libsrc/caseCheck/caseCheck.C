@@ -177,11 +177,11 @@ void checkFunctionObjects(const ControlDict& control, const std::string& startNa
 }
 
 template<int D>
-StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, double t)
+StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, const StartPoint& start)
 {
     typename FlowSolver<D>::Derivative k;
     typename FlowSolver<D>::StageInfo info;
-    solver.evaluate(solver.state(), t, k, info);
+    solver.evaluate(solver.state(), start.time, k, info);
     const TimeStepControls controls{control.maxCFL, control.maxViscousNumber, control.maxDiffusionNumber, control.maxForceNumber};
     // The solver's own limit with one factor at a time, the others infinite: each limit alone.
     const double inf = std::numeric_limits<double>::infinity();
@@ -198,8 +198,8 @@ StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, d
     typename FlowSolver<D>::TimeStepLimit binding;
     s.allowed = solver.stableDeltaT(info, &binding);
     s.binding = FlowSolver<D>::limitName(binding);
-    // The first step is also bounded by deltaT, every step by maxDeltaT (controlDict).
-    if (control.deltaT < s.allowed) { s.allowed = control.deltaT; s.binding = "deltaT"; }
+    // The first step of a run from step 0 is also bounded by deltaT, every step by maxDeltaT.
+    if (start.index == 0 && control.deltaT < s.allowed) { s.allowed = control.deltaT; s.binding = "deltaT"; }
     if (control.maxDeltaT < s.allowed) { s.allowed = control.maxDeltaT; s.binding = "maxDeltaT"; }
     return s;
 }
@@ -245,8 +245,8 @@ std::string startSummary(const FlowSolver<D>& solver, const StartPoint& start, c
 
 template void setWallParticles<2>(FlowSolver<2>&, const StartPoint&, const fs::path&);
 template void setWallParticles<3>(FlowSolver<3>&, const StartPoint&, const fs::path&);
-template StartTimeStep startTimeStep<2>(FlowSolver<2>&, const ControlDict&, double);
-template StartTimeStep startTimeStep<3>(FlowSolver<3>&, const ControlDict&, double);
+template StartTimeStep startTimeStep<2>(FlowSolver<2>&, const ControlDict&, const StartPoint&);
+template StartTimeStep startTimeStep<3>(FlowSolver<3>&, const ControlDict&, const StartPoint&);
 template std::string startSummary<2>(const FlowSolver<2>&, const StartPoint&, const StartTimeStep&);
 template std::string startSummary<3>(const FlowSolver<3>&, const StartPoint&, const StartTimeStep&);
 

@@ -53,11 +53,11 @@ void checkFunctionObjects(const ControlDict& control, const std::string& startNa
 struct StartTimeStep
 {
     double acoustic = 0, viscous = 0, diffusion = 0, force = 0;
-    double allowed = 0;        // the smallest, with deltaT and maxDeltaT for the first step
+    double allowed = 0;        // the smallest, with maxDeltaT, and deltaT when the run starts at step 0
     std::string binding;       // which limit (or "deltaT", "maxDeltaT") sets it
 };
 template<int D>
-StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, double t);
+StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, const StartPoint& start);
 
 // The peak resident memory of sphFlow for `particles` fluid particles in `dimension` D, from a fit of
 // measured runs (the measurement is in caseCheck.C).

@@ -1007,9 +1007,14 @@ private:
                                (isPunct(entry.value.back(), '{') || isPunct(entry.value.back(), ';') ||
                                 isPunct(entry.value.back(), '}'));
         const Entry* source = lookupMacro(scope, path);
+        // Where a keyword goes, "$macro;" leaves no ';' behind (an empty statement in a dictionary).
+        auto skipSemicolon = [&] {
+            if (atKeyword && !src.atEnd() && isPunct(src.peek(), ';')) src.take();
+        };
         if (!source && atKeyword)
         {
             warnUndefinedAtKeyword(src, t, path);
+            skipSemicolon();
             return;
         }
         if (!source)
@@ -1045,6 +1050,7 @@ private:
             if (!atKeyword) entry.value.push_back(punctuationToken('}'));
             for (std::size_t k = 0; k < entry.value.size(); ++k)
                 if (entry.value[k].line == 0) entry.value[k].line = t.line;
+            skipSemicolon();
             return;
         }
         if (source->isDict())
@@ -1256,7 +1262,13 @@ private:
         if (src.atEnd() || !isWordOrString(src.peek()))
             throw IOError(src.file, t.line, t.text, "expected a function name after #includeFunc, as in '#includeFunc probes'");
         const Token& call = src.take();
-        const std::string& text = call.text;
+        // "probes(U, p)": the words up to the balancing ')' on the same line make one call.
+        std::string text = call.text;
+        const auto unbalanced = [&] { return std::count(text.begin(), text.end(), '(') > std::count(text.begin(), text.end(), ')'); };
+        while (unbalanced() && !src.atEnd() && src.peek().line == call.line && src.peek().kind != Token::Kind::punctuation)
+            text += " " + src.take().text;
+        while (unbalanced() && !src.atEnd() && src.peek().line == call.line && isPunct(src.peek(), ')'))
+            text += src.take().text;
         const std::size_t paren = text.find('(');
         const std::string name = text.substr(0, paren);
         std::vector<std::string> positional;

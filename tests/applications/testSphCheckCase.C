@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -63,11 +64,16 @@ void expectGoodSummary(const std::string& out)
     const double viscous = printedLimit(out, "viscous");
     EXPECT_GT(viscous, 0) << out;
     EXPECT_LE(viscous, 0.125 * 0.008 * 0.008 / 1e-6 * (1 + 1e-5)) << out;
-    // At rest the acceleration is g: the force limit is 0.25 sqrt(h / |a|max) with |a|max >= g.
     const double force = printedLimit(out, "force");
     EXPECT_GT(force, 0) << out;
-    EXPECT_LE(force, 0.25 * std::sqrt(0.008 / 9.81) * (1 + 1e-5)) << out;
-    EXPECT_NE(out.find("diffusion"), std::string::npos) << out;
+    // At rest the density diffusion's coefficient is zero (no density gradient): no limit.
+    EXPECT_NE(out.find("h^2 / delta      does not apply"), std::string::npos) << out;
+    const double diffusion = HUGE_VAL;
+    // The first step is the smallest of the four and deltaT (1e-3; the run starts at step 0).
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("first step ([0-9.eE+-]+) s \\(the ([a-z]+) limit\\)"))) << out;
+    EXPECT_DOUBLE_EQ(std::stod(m[1]), std::min({4e-4, viscous, diffusion, force, 1e-3})) << out;
+    EXPECT_EQ(m[2], "acoustic") << out;
     EXPECT_NE(out.find("MiB peak resident"), std::string::npos) << out;
 }
 

@@ -52,10 +52,10 @@ TEST(WriteCompression, RestartFromCompressedFoldersIsBitExactAndPostProcessorsRe
     EXPECT_EQ(readFile(plain / "0.004/uniform/time"), readFile(gz / "0.004/uniform/time"));
 
     ASSERT_EQ(runLogged(bin + "/particlesToVTK -case " + gz.string() + " -latestTime", gz / "log.vtk"), 0) << readFile(gz / "log.vtk");
-    bool wroteVtp = false;
-    for (const auto& e : fs::recursive_directory_iterator(gz / "VTK"))
-        wroteVtp = wroteVtp || (e.path().extension() == ".vtp" && e.path().string().find("0.004") != std::string::npos);
-    EXPECT_TRUE(wroteVtp);
+    std::size_t vtpFiles = 0;
+    for (const auto& e : fs::recursive_directory_iterator(gz / "VTK")) vtpFiles += e.path().extension() == ".vtp";
+    EXPECT_EQ(vtpFiles, 1u);
+    EXPECT_NE(readFile(gz / "VTK/fluid.pvd").find("timestep=\"0.004\""), std::string::npos) << readFile(gz / "VTK/fluid.pvd");
     ASSERT_EQ(runLogged(bin + "/sphPostProcess -case " + gz.string() + " -latestTime", gz / "log.post"), 0) << readFile(gz / "log.post");
     // The row recomputed from the compressed folder is the run's own last row (the same state read back).
     const auto rows = [](const fs::path& file) {

@@ -313,7 +313,9 @@ TEST(Dictionary, MacrosSeeOnlyEarlierEntries)
 
 TEST(Dictionary, RejectsMisusedMacros)
 {
-    const IOError inList = parseError("a { x 1; }\nb (1 $a);\n");
+    // A dictionary macro after a value outside brackets (inside a list it is an element: see
+    // DictionaryMacroInsideAListElement).
+    const IOError inList = parseError("a { x 1; }\nb 1 $a;\n");
     EXPECT_TRUE(contains(inList.message(), "names a sub-dictionary")) << inList.what();
     EXPECT_EQ(inList.line(), 2);
     const IOError valueAsKeyword = parseError("a 1;\nd { $a; }\n");
@@ -1095,7 +1097,7 @@ TEST_F(DictionaryFiles, DictionaryMacroInsideAListElement)
                                            "    plain\n    {\n        $_disk1;\n    }\n    $_disk1\n);\n",
                                            "samplingDebug");
     const std::string expected = "(disk1 {surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;} type distanceSurface;} "
-                                 "plain {surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;};} "
+                                 "plain {surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;}} "
                                  "{surfaceType disk; origin (-0.1 -0.05 0); \"(a|b)\" 1; inner {r 2;}})";
     // Compared through the writer (its spacing rules are tested elsewhere).
     EXPECT_TRUE(contains(d.str(), "surfaces " + expected + ";")) << d.str();
@@ -1183,7 +1185,7 @@ TEST_F(DictionaryFiles, DictionaryInsideAValue)
 {
     const Dictionary d = Dictionary::parse("divSchemes\n{\n    div(phi,Yi_h) Gauss multivariateSelection\n    {\n"
                                            "        Yi limitedLinear01 1;\n        h limitedLinear 1;\n    };\n    b 1;\n}\n");
-    EXPECT_EQ(d.subDict("divSchemes").entry("div(phi,Yi_h)").value.size(), 13u);
+    EXPECT_EQ(d.subDict("divSchemes").entry("div(phi,Yi_h)").value.size(), 12u);  // Gauss m... { 4 + 4 tokens }
     EXPECT_EQ(d.subDict("divSchemes").getLabel("b"), 1);
     // Without the ';' the entry ends at the '}', as OpenFOAM reads PDRsetFields' simplePipeCage.
     const Dictionary noSemicolon = Dictionary::parse("div(phi,h) Gauss multivariateSelection\n{\n    h linear;\n}\nb 2;\n");

@@ -84,7 +84,7 @@ public:
 
     std::string dryRunSummary()
     {
-        return startSummary(*solver_, start_, startTimeStep(*solver_, control_, start_.time));
+        return startSummary(*solver_, start_, startTimeStep(*solver_, control_, start_));
     }
 
     int run()

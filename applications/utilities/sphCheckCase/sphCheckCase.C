@@ -32,7 +32,7 @@ void checkStart(const fs::path& caseDir, const Tank& tank)
     FlowSolver<D> solver(settings, start.fluid);
     setWallParticles(solver, start, caseDir);
     checkFunctionObjects(control, start.name);
-    std::cout << "Start folder " << start.name << ": checked\n" << startSummary(solver, start, startTimeStep(solver, control, start.time));
+    std::cout << "Start folder " << start.name << ": checked\n" << startSummary(solver, start, startTimeStep(solver, control, start));
 }
 
 } // namespace
