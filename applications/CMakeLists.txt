@@ -8,6 +8,10 @@ function(sloshsph_add_application name)
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 
+# Code two applications share (sphFlow's start and sphCheckCase's checks): a helper library of the
+# applications, not a fourth library of libsrc/ (particle fields, models, post-processing).
+add_subdirectory(caseCheck)
+
 file(GLOB_RECURSE app_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*/CMakeLists.txt)
 foreach(list ${app_lists})
   get_filename_component(dir ${list} DIRECTORY)
