@@ -27,13 +27,15 @@ namespace
 
 constexpr double notANumber = std::numeric_limits<double>::quiet_NaN();
 
-// The columns the analysis reads; the function object writes them all.
+// The columns the analysis needs: the built-in channels' (a run-time term registered in this program,
+// e.g. by a test, is not required of a file that another program wrote).
 const std::vector<std::string>& requiredColumns()
 {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n{"time", "EM", "EC", "WN", "residual", "PN"};
-        for (const auto& w : channelNames())
+        for (int c = 0; c < builtInChannels; ++c)
         {
+            const std::string& w = channelNames()[static_cast<std::size_t>(c)];
             n.push_back(w);
             n.push_back("P" + w.substr(1));
         }
@@ -43,6 +45,23 @@ const std::vector<std::string>& requiredColumns()
 }
 
 std::string powerOf(const std::string& work) { return "P" + work.substr(1); }
+
+// The dissipation channels that count on their own beside WN (WV, WVturb, run-time physical ones).
+std::vector<std::string> physicalChannels(const std::vector<std::string>& channels)
+{
+    std::vector<std::string> p;
+    for (const auto& w : channels)
+        if (w != "WN" && !isNumericalChannel(w)) p.push_back(w);
+    return p;
+}
+
+// "WV + WVturb + WN" (or "PV + PVturb + PN"), the sum a closure, a total or D(t) names.
+std::string dissipationSum(const std::vector<std::string>& channels, bool powers = false)
+{
+    std::string sum;
+    for (const auto& w : physicalChannels(channels)) sum += (powers ? powerOf(w) : w) + " + ";
+    return sum + (powers ? "PN" : "WN");
+}
 
 // A number that fills the whole field (strtod alone accepts "1.5abc").
 bool parseNumber(const std::string& text, double& value)
@@ -99,7 +118,9 @@ std::string plotTitle(const std::string& column)
         {"PN_artificial", "-P_{N,artificial}"},
         {"PN_wall", "-P_{N,wall}"}};
     const auto it = titles.find(column);
-    return it != titles.end() ? it->second : "-" + column;
+    if (it != titles.end()) return it->second;
+    if (column.rfind("PN_", 0) == 0) return "-P_{N," + column.substr(3) + "}";  // a run-time term's part
+    return "-" + column;
 }
 
 } // namespace
@@ -150,6 +171,8 @@ EnergySeries readEnergyFile(const fs::path& file)
 
     EnergySeries s;
     int lineNo = 0, headerLine = 0;
+    std::vector<std::size_t> parts;  // the WN_* columns
+    std::size_t iWN = 0;
     for (const std::string& line : lines)
     {
         ++lineNo;
@@ -169,6 +192,14 @@ EnergySeries readEnergyFile(const fs::path& file)
                 throw IOError(file.string(), lineNo, "", "the header's first column must be time");
             for (const auto& name : requiredColumns())
                 if (!s.has(name)) throw IOError(file.string(), lineNo, "", "the header has no column " + name);
+            for (const auto& name : s.columns)
+                if (name.size() > 1 && name[0] == 'W' && !s.has(powerOf(name)))
+                    throw IOError(file.string(), lineNo, powerOf(name),
+                                  "the work column " + name + " has no power column " + powerOf(name)
+                                      + ": each channel writes both");
+            for (const auto& name : dissipationChannels(s))
+                if (isNumericalChannel(name)) parts.push_back(s.index(name));
+            iWN = s.index("WN");
             headerLine = lineNo;
             continue;
         }
@@ -223,6 +254,18 @@ EnergySeries readEnergyFile(const fs::path& file)
             dropTornRow(what);
             continue;
         }
+        // WN is the sum of its parts (to the file's printed digits: 1e-4 is safe for 5 digits and more):
+        // otherwise a numerical channel not named WN_<term> would count twice in the total.
+        double sum = 0, scale = std::abs(row[iWN]);
+        for (std::size_t c : parts)
+        {
+            sum += row[c];
+            scale += std::abs(row[c]);
+        }
+        if (std::abs(row[iWN] - sum) > 1e-4 * scale)
+            throw IOError(file.string(), lineNo, "WN",
+                          "WN = " + formatNumber(row[iWN]) + " is not the sum of the WN_* columns (" + formatNumber(sum)
+                              + "): a numerical channel must be named WN_<term>");
         if (!s.rows.empty() && row[0] < s.rows.back()[0])
             throw IOError(file.string(), lineNo, "",
                           "time " + formatNumber(row[0]) + " goes back from " + formatNumber(s.rows.back()[0]));
@@ -306,7 +349,7 @@ EnergySeries readEnergySeries(const fs::path& functionDir)
 
     const auto& first = merged.rows.front();
     bool worksAtZero = true;
-    for (const auto& w : dissipationChannels()) worksAtZero = worksAtZero && first[merged.index(w)] == 0;
+    for (const auto& w : dissipationChannels(merged)) worksAtZero = worksAtZero && first[merged.index(w)] == 0;
     worksAtZero = worksAtZero && first[merged.index("Wext")] == 0;
     if (!worksAtZero)
         merged.warnings.push_back("the first row (t = " + formatNumber(first[0])
@@ -327,13 +370,24 @@ const std::vector<std::string>& dissipationChannels()
     return names;
 }
 
+bool isNumericalChannel(const std::string& work) { return work.rfind("WN_", 0) == 0; }
+
+std::vector<std::string> dissipationChannels(const EnergySeries& series)
+{
+    std::vector<std::string> names;
+    for (const auto& c : series.columns)
+        if (c.size() > 1 && c[0] == 'W' && c != "Wext" && c != "WN" && series.has(powerOf(c))) names.push_back(c);
+    names.push_back("WN");
+    return names;
+}
+
 EnergyBudget computeEnergyBudget(const EnergySeries& s)
 {
     if (s.rows.empty()) throw std::runtime_error("the energy series has no rows");
     const auto& first = s.rows.front();
     const auto& last = s.rows.back();
     const std::size_t iWext = s.index("Wext"), iEM = s.index("EM"), iEC = s.index("EC"), iRes = s.index("residual");
-    const std::size_t iWV = s.index("WV"), iWVturb = s.index("WVturb"), iWN = s.index("WN");
+    const std::vector<std::string> channels = dissipationChannels(s);
 
     EnergyBudget b;
     b.tStart = first[0];
@@ -342,7 +396,8 @@ EnergyBudget computeEnergyBudget(const EnergySeries& s)
     b.dEM = last[iEM] - first[iEM];
     b.dEC = last[iEC] - first[iEC];
     // first - last rather than -(last - first): a channel that is off shows 0, not -0.
-    b.dissipatedTotal = (first[iWV] - last[iWV]) + (first[iWVturb] - last[iWVturb]) + (first[iWN] - last[iWN]);
+    for (const auto& w : physicalChannels(channels)) b.dissipatedTotal += first[s.index(w)] - last[s.index(w)];
+    b.dissipatedTotal += first[s.index("WN")] - last[s.index("WN")];
     const double E0 = first[iEM] + first[iEC];
     for (const auto& r : s.rows)
     {
@@ -354,7 +409,7 @@ EnergyBudget computeEnergyBudget(const EnergySeries& s)
             b.residualMaxTime = r[0];
         }
     }
-    for (const auto& name : dissipationChannels())
+    for (const auto& name : channels)
     {
         const std::size_t c = s.index(name);
         ChannelShare ch;
@@ -386,10 +441,17 @@ EnergyBudget computeEnergyBudget(const EnergySeries& s)
 
 std::vector<double> dissipationRate(const EnergySeries& s)
 {
-    const std::size_t iPV = s.index("PV"), iPVturb = s.index("PVturb"), iPN = s.index("PN");
+    std::vector<std::size_t> powers;
+    for (const auto& w : physicalChannels(dissipationChannels(s))) powers.push_back(s.index(powerOf(w)));
+    powers.push_back(s.index("PN"));
     std::vector<double> D;
     D.reserve(s.size());
-    for (const auto& r : s.rows) D.push_back(-(r[iPV] + r[iPVturb] + r[iPN]));
+    for (const auto& r : s.rows)
+    {
+        double sum = 0;  // in the order PV + PVturb + PN of before, to the last bit
+        for (std::size_t c : powers) sum += r[c];
+        D.push_back(-sum);
+    }
     return D;
 }
 
@@ -424,6 +486,7 @@ ImpactEvents findImpactEvents(const EnergySeries& s, double fraction, const Ener
     result.fraction = fraction;
     result.release = release;
     result.mergeGap = mergeGap;
+    result.channels = dissipationChannels(s);
     const std::vector<double> D = dissipationRate(s);
     const std::size_t n = D.size();
     if (n == 0) return result;
@@ -488,11 +551,11 @@ ImpactEvents findImpactEvents(const EnergySeries& s, double fraction, const Ener
     }
     for (ImpactEvent& ev : result.events)
     {
-        for (const auto& name : dissipationChannels())
+        for (const auto& name : result.channels)
             ev.dissipated.push_back(workAt(s, name, ev.start) - workAt(s, name, ev.end));
-        ev.total = (workAt(s, "WV", ev.start) - workAt(s, "WV", ev.end))
-                   + (workAt(s, "WVturb", ev.start) - workAt(s, "WVturb", ev.end))
-                   + (workAt(s, "WN", ev.start) - workAt(s, "WN", ev.end));
+        for (const auto& name : physicalChannels(result.channels))
+            ev.total += workAt(s, name, ev.start) - workAt(s, name, ev.end);
+        ev.total += workAt(s, "WN", ev.start) - workAt(s, "WN", ev.end);
         ev.share = budget.dissipatedTotal != 0 ? ev.total / budget.dissipatedTotal : notANumber;
         result.share += ev.share;
     }
@@ -529,7 +592,9 @@ void printEnergyBudget(std::ostream& os, const EnergyBudget& b)
     os << "\nEnergy change\n";
     line("EM(end) - EM0", b.dEM);
     line("EC(end) - EC0", b.dEC);
-    os << "\nClosure: residual = (EM + EC - EM0 - EC0) - Wext - (WV + WVturb + WN)\n";
+    std::vector<std::string> names;
+    for (const auto& ch : b.channels) names.push_back(ch.name);
+    os << "\nClosure: residual = (EM + EC - EM0 - EC0) - Wext - (" << dissipationSum(names) << ")\n";
     line("max|residual|", b.residualMaxAbs, "at t = " + formatNumber(b.residualMaxTime, 6));
     if (b.residualReference == "none")
         os << "    no external work and no energy change: no reference for the residual\n";
@@ -545,7 +610,7 @@ void printImpactEvents(std::ostream& os, const ImpactEvents& e)
     const auto flags = os.flags();
     const auto precision = os.precision();
     os << std::setprecision(6);
-    os << "Impact events: D(t) = -(PV + PVturb + PN) above " << e.threshold << " W (" << 100 * e.fraction
+    os << "Impact events: D(t) = -(" << dissipationSum(e.channels, true) << ") above " << e.threshold << " W (" << 100 * e.fraction
        << " % of max D = " << e.maxRate << " at t = " << e.maxRateTime << "), until it falls below "
        << e.release * e.threshold << " W" << (e.mergeGap > 0 ? ", bursts under " + formatNumber(e.mergeGap) + " s apart merged" : std::string())
        << "\n";
@@ -566,7 +631,7 @@ void printImpactEvents(std::ostream& os, const ImpactEvents& e)
                << (ev.truncated ? "  (cut by the start or the end of the output)" : "") << "\n";
         }
         os << "\n    dissipated per channel\n    " << std::setw(3) << "#";
-        for (const auto& name : dissipationChannels()) os << std::setw(14) << name;
+        for (const auto& name : e.channels) os << std::setw(14) << name;
         os << "\n";
         for (std::size_t k = 0; k < e.events.size(); ++k)
         {
@@ -584,6 +649,8 @@ void writeBudgetCsv(const fs::path& file, const EnergyBudget& b)
 {
     std::ofstream os(file);
     if (!os) throw IOError(file.string(), 0, "", "cannot open for writing");
+    std::vector<std::string> names;
+    for (const auto& ch : b.channels) names.push_back(ch.name);
     os << "quantity,value,share,note\n";
     os << "tStart," << formatNumber(b.tStart) << ",,s\n";
     os << "tEnd," << formatNumber(b.tEnd) << ",,s\n";
@@ -593,7 +660,7 @@ void writeBudgetCsv(const fs::path& file, const EnergyBudget& b)
         os << "dissipated_" << ch.name << "," << formatNumber(ch.dissipated) << "," << csvNumber(ch.share) << ","
            << (ch.name == "WN" ? "sum of the WN parts" : "") << "\n";
     os << "dissipated_total," << formatNumber(b.dissipatedTotal) << ","
-       << csvNumber(b.dissipatedTotal != 0 ? 1.0 : notANumber) << ",-(WV + WVturb + WN)\n";
+       << csvNumber(b.dissipatedTotal != 0 ? 1.0 : notANumber) << ",-(" << dissipationSum(names) << ")\n";
     os << "dEM," << formatNumber(b.dEM) << ",,EM(end) - EM0\n";
     os << "dEC," << formatNumber(b.dEC) << ",,EC(end) - EC0\n";
     os << "residual_maxAbs," << formatNumber(b.residualMaxAbs) << ",,at t = " << formatNumber(b.residualMaxTime) << "\n";
@@ -606,7 +673,7 @@ void writeEventsCsv(const fs::path& file, const ImpactEvents& e)
     std::ofstream os(file);
     if (!os) throw IOError(file.string(), 0, "", "cannot open for writing");
     os << "event,start,end,peakTime,peakRate,threshold,truncated";
-    for (const auto& name : dissipationChannels()) os << ",dissipated_" << name;
+    for (const auto& name : e.channels) os << ",dissipated_" << name;
     os << ",dissipated_total,share\n";
     for (std::size_t k = 0; k < e.events.size(); ++k)
     {
@@ -664,14 +731,17 @@ void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const Impa
     const auto& first = s.rows.front();
     const std::size_t iEM = s.index("EM"), iEC = s.index("EC");
     const double E0 = first[iEM] + first[iEC];
-    const std::vector<std::string> works{"WV", "WVturb", "WN"};
-    std::vector<std::string> powers{"PV", "PVturb", "PN"};
+    // WV, WVturb, any run-time physical channel, WN; their powers.
+    const std::vector<std::string> channels = dissipationChannels(s);
+    std::vector<std::string> works = physicalChannels(channels), powers;
+    works.push_back("WN");
+    for (const auto& w : works) powers.push_back(powerOf(w));
     // The parts of P_N that are not identically 0: a switched-off term leaves its channel at exactly 0.
     std::vector<std::string> parts;
-    for (int c = 0; c < channelCount(); ++c)
+    for (const auto& w : channels)
     {
-        if (!isNumerical(c)) continue;
-        const std::string p = powerOf(channelNames()[static_cast<std::size_t>(c)]);
+        if (!isNumericalChannel(w)) continue;
+        const std::string p = powerOf(w);
         const std::size_t i = s.index(p);
         if (std::any_of(s.rows.begin(), s.rows.end(), [&](const std::vector<double>& r) { return r[i] != 0; }))
             parts.push_back(p);
@@ -684,7 +754,10 @@ void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const Impa
         std::ofstream os(data);
         if (!os) throw IOError(data.string(), 0, "", "cannot open for writing");
         os << std::setprecision(10);
-        os << "# time\tdE\tWext\t-WV\t-WVturb\t-WN\tresidual\tD\t-PV\t-PVturb\t-PN";
+        os << "# time\tdE\tWext";
+        for (const auto& w : works) os << "\t-" << w;
+        os << "\tresidual\tD";
+        for (const auto& p : powers) os << "\t-" << p;
         for (const auto& p : parts) os << "\t-" << p;
         if (hasAcceleration) os << "\ta";
         os << "\n";
@@ -731,31 +804,37 @@ void writeBudgetPlotFiles(const fs::path& dir, const EnergySeries& s, const Impa
         gp << "set object " << object++ << " rect from first " << ev.start << ", graph 0 to first " << ev.end
            << ", graph 1 behind fillcolor rgb \"#e8e8e8\" fillstyle solid noborder\n";
 
+    // WV red, WVturb orange, WN green; a run-time physical channel takes the parts' colours.
+    const char* colours[] = {"#d62728", "#ff7f0e"};
+    const char* partColours[] = {"#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
+    auto colour = [&](std::size_t k) {
+        return k + 1 == works.size() ? "#2ca02c" : k < 2 ? colours[k] : partColours[(k - 2) % 5];
+    };
     gp << "\nset output \"budget.png\"\n"
        << "set title \"Energy budget (shaded: impact events)\"\n"
        << "set ylabel \"energy [J] (J/m in 2D)\"\n"
        << "plot series using 1:2 with lines lw 3 lc rgb \"black\" title \"E_M + E_C - E_{M0} - E_{C0}\", \\\n"
-       << "     series using 1:3 with lines lw 2 lc rgb \"#1f77b4\" title \"W_{ext}\", \\\n"
-       << "     series using 1:4 with lines lw 2 lc rgb \"#d62728\" title \"" << plotTitle("WV") << "\", \\\n"
-       << "     series using 1:5 with lines lw 2 lc rgb \"#ff7f0e\" title \"" << plotTitle("WVturb") << "\", \\\n"
-       << "     series using 1:6 with lines lw 2 lc rgb \"#2ca02c\" title \"" << plotTitle("WN") << "\", \\\n"
-       << "     series using 1:7 with lines lw 2 dt 2 lc rgb \"#7f7f7f\" title \"residual\"\n";
+       << "     series using 1:3 with lines lw 2 lc rgb \"#1f77b4\" title \"W_{ext}\", \\\n";
+    int column = 4;
+    for (std::size_t k = 0; k < works.size(); ++k, ++column)
+        gp << "     series using 1:" << column << " with lines lw 2 lc rgb \"" << colour(k) << "\" title \""
+           << plotTitle(works[k]) << "\", \\\n";
+    gp << "     series using 1:" << column++ << " with lines lw 2 dt 2 lc rgb \"#7f7f7f\" title \"residual\"\n";
+    std::string rate;  // "P_V + P_V^{turb} + P_N"
+    for (const auto& p : powers) rate += (rate.empty() ? "" : " + ") + plotTitle(p).substr(1);
 
     gp << "\nset output \"dissipation.png\"\n"
-       << "set title \"Dissipation rates (shaded: impact events, D = -(P_V + P_V^{turb} + P_N) above "
+       << "set title \"Dissipation rates (shaded: impact events, D = -(" << rate << ") above "
        << 100 * events.fraction << " % of its maximum)\"\n"
        << "set ylabel \"power [W] (W/m in 2D)\"\n";
     if (hasAcceleration)
         gp << "set ytics nomirror\n"
            << "set y2tics\n"
            << "set y2label \"" << acceleration.label << "\"\n";
-    const char* colours[] = {"#d62728", "#ff7f0e", "#2ca02c"};
-    const char* partColours[] = {"#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
-    gp << "plot series using 1:8 with lines lw 3 lc rgb \"black\" title \"D = -(P_V + P_V^{turb} + P_N)\"";
-    int column = 9;
+    gp << "plot series using 1:" << column++ << " with lines lw 3 lc rgb \"black\" title \"D = -(" << rate << ")\"";
     for (std::size_t k = 0; k < powers.size(); ++k, ++column)
         gp << ", \\\n    series using 1:" << column << " with lines lw 2 lc rgb \""
-           << colours[k] << "\" title \"" << plotTitle(powers[k]) << "\"";
+           << colour(k) << "\" title \"" << plotTitle(powers[k]) << "\"";
     for (std::size_t k = 0; k < parts.size(); ++k, ++column)
         gp << ", \\\n    series using 1:" << column << " with lines lw 1.5 dt 2 lc rgb \"" << partColours[k % 5] << "\" title \""
            << plotTitle(parts[k]) << "\"";

@@ -8,6 +8,14 @@
 // its first time on. The analysis integrates nothing: the works are columns of the file, so a dissipated
 // energy is a difference of works. Between rows a work is interpolated with the cubic Hermite polynomial
 // that also matches the powers (its derivatives), which is as accurate as the integrator that wrote it.
+//
+// The channels are read from the file's header, not from this program's registry: a run-time pair term
+// (runtimePairTerm.H) registered in the solver that wrote the file books its own W<name>/P<name> pair of
+// columns, which this program has never heard of. The rule that places a channel in the budget is its
+// name, the one registerChannel documents: a work column W<x> with its power column P<x> (x not "ext",
+// not "N") is a dissipation channel; one named WN_<term> is numerical, a part of the WN column; any other
+// (WV, WVturb, a run-time physical W<term>) is physical and counts beside WN. The reader checks that WN
+// is the sum of the WN_* columns, so a numerical channel with another name cannot be counted twice.
 #pragma once
 
 #include <filesystem>
@@ -42,7 +50,8 @@ struct EnergySeries
     double time(std::size_t row) const { return rows[row][0]; }
 };
 
-// One energy.dat. A header line that does not start with '#', a missing column, a row with the wrong
+// One energy.dat. A header line that does not start with '#', a missing column, a work column W<x>
+// without its power column P<x>, a WN that is not the sum of the WN_* columns (relative 1e-4), a row with the wrong
 // number of columns, a field that is not a finite number or a time that goes back is an IOError naming
 // the file and the line. A row at the same time as the one before replaces it. The last row, when cut
 // short (no newline at its end, too few columns, a field that is not a number: what a run stopped by a
@@ -57,8 +66,15 @@ void mergeEnergySeries(EnergySeries& merged, const EnergySeries& later);
 // not numbers are ignored). A missing folder, or one without any energy.dat or rows, is an IOError.
 EnergySeries readEnergySeries(const std::filesystem::path& functionDir);
 
-// The dissipation channels, in the order of the reports: WV, WVturb, each WN part, then WN (their sum).
+// The built-in dissipation channels, in the order of the reports: WV, WVturb, each WN part, then WN (their sum).
 const std::vector<std::string>& dissipationChannels();
+
+// The dissipation channels of a series: its work columns in the header's order (built-in and run-time
+// ones), Wext and WN left out, then WN.
+std::vector<std::string> dissipationChannels(const EnergySeries& series);
+
+// WN_<term>: a part of P_N (and of the WN column); any other dissipation channel is physical.
+bool isNumericalChannel(const std::string& work);
 
 struct ChannelShare
 {
@@ -72,8 +88,8 @@ struct EnergyBudget
     double tStart = 0, tEnd = 0;
     double wextEnd = 0;     // Wext(end) - Wext(start)
     double wextMaxAbs = 0;  // max over time of |Wext - Wext(start)|
-    std::vector<ChannelShare> channels;  // dissipationChannels() order
-    double dissipatedTotal = 0;          // -(dWV + dWVturb + dWN)
+    std::vector<ChannelShare> channels;  // dissipationChannels(series) order
+    double dissipatedTotal = 0;          // -(dWN + each physical channel's dW)
     double dEM = 0, dEC = 0;             // EM(end) - EM0, EC(end) - EC0 (EM0, EC0: the first row)
     double energyChangeMaxAbs = 0;       // max over time of |EM + EC - EM0 - EC0|
     double residualMaxAbs = 0;           // max over time of |residual| (the file's column)
@@ -91,8 +107,8 @@ struct ImpactEvent
     double peakTime = 0;        // vertex of the parabola through the largest row and its neighbours
     double peakRate = 0;        // max D over the rows of the event
     bool truncated = false;     // D is above the threshold at the first or the last row
-    std::vector<double> dissipated;  // per dissipationChannels(): -(W(end) - W(start))
-    double total = 0;           // -(dWV + dWVturb + dWN) across the event
+    std::vector<double> dissipated;  // per ImpactEvents::channels: -(W(end) - W(start))
+    double total = 0;           // -(dWN + each physical channel's dW) across the event
     double share = 0;           // of the whole run's dissipation; NaN when that is 0
 };
 
@@ -104,11 +120,13 @@ struct ImpactEvents
     double threshold = 0;
     double maxRate = 0;     // max D over the run
     double maxRateTime = 0;
+    std::vector<std::string> channels;  // dissipationChannels(series)
     std::vector<ImpactEvent> events;
     double share = 0;       // of the whole run's dissipation, all events together
 };
 
-// D(t) = -(PV + PVturb + PN), the total dissipation rate, at each row.
+// D(t) = -(PN + each physical channel's power; PV + PVturb + PN when there is none other), the total
+// dissipation rate, at each row.
 std::vector<double> dissipationRate(const EnergySeries& series);
 
 // The impact events: each starts where D rises above `fraction` of its largest value (0 < fraction < 1)
