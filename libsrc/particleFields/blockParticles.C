@@ -102,6 +102,45 @@ void checkRegionInTank(const Dictionary& r, const FluidRegion& region, const Tan
 }
 } // namespace
 
+int wallLayersForSupport(double hByDx) { return static_cast<int>(std::ceil(2 * hByDx - 1e-9)); }
+
+ParticleSet generateWallParticles(const BlockParticlesSpec& spec)
+{
+    ParticleSet walls("walls");
+    if (spec.wallLayers <= 0) return walls;
+    const Tank& tank = spec.tank;
+    const int dim = tank.dimension;
+    const double dx = tank.dx;
+    const FluidLattice lattice = fluidLattice(spec);
+    // Per axis: the fluid lattice's coordinates, with the layers before and after it on a wall side
+    // (counted from the face, so that a tank that is no whole number of spacings keeps them dx/2 out).
+    std::array<std::vector<std::pair<double, bool>>, 3> coordinates;  // (x, outside the tank)
+    for (int a = 0; a < 3; ++a)
+    {
+        auto& c = coordinates[static_cast<std::size_t>(a)];
+        if (a >= dim)
+        {
+            c.push_back({0.0, false});
+            continue;
+        }
+        const int L = spec.wallLayers;
+        if (tank.side(a, false) == BoundaryType::wall)
+            for (int k = L - 1; k >= 0; --k) c.push_back({tank.min[a] - (k + 0.5) * dx, true});
+        for (long i = 0; i < lattice.count[static_cast<std::size_t>(a)]; ++i)
+            c.push_back({lattice.origin[a] + (static_cast<double>(i) + 0.5) * dx, false});
+        if (tank.side(a, true) == BoundaryType::wall)
+            for (int k = 0; k < L; ++k) c.push_back({tank.max[a] + (k + 0.5) * dx, true});
+    }
+    for (const auto& [z, zOut] : coordinates[2])
+        for (const auto& [y, yOut] : coordinates[1])
+            for (const auto& [x, xOut] : coordinates[0])
+                if (xOut || yOut || zOut) walls.positions().push_back(vector(x, y, z));
+    auto& id = walls.labelField("id");
+    id.resize(walls.size());
+    for (std::size_t i = 0; i < walls.size(); ++i) id[i] = static_cast<label>(i);
+    return walls;
+}
+
 double meniscusRise(double d, double height, double width)
 {
     if (width <= 0 || d >= width || d < 0) return 0;
@@ -133,6 +172,22 @@ BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict)
         }
     }
     spec.hydrostatic = dict.getBoolOr("hydrostatic", true);
+    if (dict.found("wallParticles"))
+    {
+        const Dictionary& w = dict.subDict("wallParticles");
+        const long layers = w.getLabelOr("layers", wallLayersForSupport(2));
+        if (layers < 1 || layers > 100)
+            throw IOError(w.file(), w.entry("layers").line, "wallParticles/layers",
+                          "expected between 1 and 100 layers of wall particles (" + std::to_string(wallLayersForSupport(2))
+                              + " cover the kernel's support at hByDx 2), found " + std::to_string(layers));
+        bool anyWall = false;
+        for (int a = 0; a < dim; ++a) anyWall = anyWall || spec.tank.side(a, false) == BoundaryType::wall
+                                                || spec.tank.side(a, true) == BoundaryType::wall;
+        if (!anyWall)
+            throw IOError(w.file(), w.line(), "wallParticles",
+                          "the tank has no side of type wall (tank/boundary): expected at least one for wall particles");
+        spec.wallLayers = static_cast<int>(layers);
+    }
 
     const Dictionary& regions = dict.subDict("regions");
     for (const std::string& name : regions.keys())
@@ -334,6 +389,7 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
         m[i] = rho[i] * cellVolume * stretch[i];
         id[i] = static_cast<label>(i);
     }
+    result.walls = generateWallParticles(spec);
     return result;
 }
 

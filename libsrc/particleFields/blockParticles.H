@@ -6,6 +6,7 @@
 //   regions  { water { type box; min (0 0 0); max (0.1 0.05 0); meniscus { height 2 [mm]; width 3 [mm]; } }
 //              drop  { type circle; centre (0.05 0.15 0); radius 1 [cm]; } }   // sphere in 3D
 //   hydrostatic yes;   // p = rho0 |g| (local surface height - height), rho from the state equation
+//   wallParticles { layers 4; }   // optional: fixed wall particles, the set `walls` (see below)
 //
 // Lattice nodes sit at origin + (i + 1/2) dx; a node belongs to the fluid if it lies in a region
 // (boxes half-open, so the particle count times dx^d is the box volume exactly when the box's faces
@@ -15,6 +16,14 @@
 // at d from a wall has its mirror ghost 2 d away, and below d = dx/2 the two would be closer than the
 // lattice spacing (a repulsive kick at t = 0). Periodic axes must still tile, or the images across the
 // period would not continue the lattice.
+//
+// Wall particles (for sphSchemes' walls { model fixedParticles; }, Adami, Hu & Adams 2012): `layers`
+// rows of nodes beyond every side of type wall, the k-th (k = 0 .. layers - 1) at (k + 1/2) dx outside
+// the tank's face, continuing the fluid's lattice along the other axes (and out into the corners where
+// two wall sides meet). The fluid particle nearest a wall must see wall particles over its whole
+// kernel support, 2 h = 2 hByDx dx: ceil(2 hByDx) layers, 4 at sphSchemes' default hByDx 2 (the
+// default here; a case with a larger hByDx needs more). Positions and id only: the solver gives each
+// wall particle the volume dx^d and extrapolates its pressure and velocity from the fluid.
 #pragma once
 
 #include "caseProperties.H"
@@ -48,7 +57,11 @@ struct BlockParticlesSpec
     Tank tank;
     std::vector<FluidRegion> regions;
     bool hydrostatic = true;
+    int wallLayers = 0;  // 0: no wall particles
 };
+
+// The layers of wall particles that cover the kernel support 2 hByDx dx: ceil(2 hByDx).
+int wallLayersForSupport(double hByDx);
 
 BlockParticlesSpec readBlockParticlesDict(const Dictionary& dict);
 
@@ -66,6 +79,7 @@ FluidLattice fluidLattice(const BlockParticlesSpec& spec);
 struct BlockParticlesResult
 {
     ParticleSet fluid{"fluid"};
+    ParticleSet walls{"walls"};  // empty without wallParticles
     std::vector<std::size_t> regionCounts;  // particles per region (first region that claims a node)
 };
 
@@ -74,6 +88,9 @@ struct BlockParticlesResult
 // (times the column stretch under a meniscus).
 BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const TransportProperties& transport,
                                        const vector& g);
+
+// The wall particles of spec.wallLayers layers (none when 0); ids from 0.
+ParticleSet generateWallParticles(const BlockParticlesSpec& spec);
 
 // The meniscus rise at distance d from a wall (zero beyond the width).
 double meniscusRise(double d, double height, double width);

@@ -40,6 +40,15 @@ const char* const header = "# time\tEK\tEP\tEC\tEM\tWext\tWV\tWVturb\tWN_diffusi
                            "WN_artificial\tWN_wall\tWN\tresidual\tPext\tPV\tPVturb\tPN_diffusion\tPN_shifting\t"
                            "PN_tensile\tPN_artificial\tPN_wall\tPN";
 
+// The header with the run-time channels after the built-in ones, as the function object writes them.
+std::string runtimeHeader()
+{
+    std::string text = header;
+    text.insert(text.find("\tWN\t"), "\tWN_drag\tWfriction");
+    text.insert(text.find("\tPN", text.find("PN_wall")), "\tPN_drag\tPfriction");
+    return text;
+}
+
 constexpr double pi = 3.14159265358979323846;
 constexpr double T = 12, h = 0.01;
 constexpr double A1 = 2, mu1 = 3, s1 = 0.3;  // first impact: sharp
@@ -52,6 +61,10 @@ double cdf(double t, double mu, double s) { return 0.5 * std::erfc(-(t - mu) / (
 struct Model
 {
     double P0 = 0.5;  // constant external power
+    // Run-time channels (runtimePairTerm.H) when set: WN_drag, numerical, at the constant power -qDrag, and
+    // Wfriction, physical, at -qFriction, as a solver with those terms registered writes them.
+    bool runtimeChannels = false;
+    double qDrag = 0.03, qFriction = 0.01;
 
     double g1(double t) const { return A1 * density(t, mu1, s1); }
     double g2(double t) const { return A2 * density(t, mu2, s2); }
@@ -78,16 +91,21 @@ struct Model
     std::string row(double t, bool stale = false) const
     {
         const auto d = dissipated(t);
-        const double WV = -d[0] - (stale ? 100 : 0), WVturb = -d[1], WNd = -d[2], WNs = -d[3], WN = WNd + WNs;
+        const double WV = -d[0] - (stale ? 100 : 0), WVturb = -d[1], WNd = -d[2], WNs = -d[3];
         const double PV = -(g1(t) + g2(t)) - (stale ? 100 : 0), PVturb = -cTurb * g1(t);
-        const double PNd = -cDiff * (g1(t) + g2(t)), PNs = -b, PN = PNd + PNs;
+        const double PNd = -cDiff * (g1(t) + g2(t)), PNs = -b;
+        const double WDrag = runtimeChannels ? -qDrag * t : 0, WFriction = runtimeChannels ? -qFriction * t : 0;
+        const double WN = WNd + WNs + WDrag, PN = PNd + PNs + (runtimeChannels ? -qDrag : 0);
         const double EC = this->EC(t);
-        const double EM = EM0 + P0 * t + WV + WVturb + WN + residual(t) - EC;
+        const double EM = EM0 + P0 * t + WV + WVturb + WN + WFriction + residual(t) - EC;
         const double EK = 1 + 0.1 * std::sin(t);
         std::ostringstream os;
         os << std::setprecision(15);
-        const std::vector<double> v{t,  EK,   EM - EK, EC, EM, P0 * t, WV, WVturb, WNd, WNs, 0,   0, 0,
-                                    WN, residual(t), P0, PV, PVturb, PNd, PNs, 0, 0, 0, PN};
+        std::vector<double> v{t, EK, EM - EK, EC, EM, P0 * t, WV, WVturb, WNd, WNs, 0, 0, 0};
+        if (runtimeChannels) v.insert(v.end(), {WDrag, WFriction});
+        v.insert(v.end(), {WN, residual(t), P0, PV, PVturb, PNd, PNs, 0, 0, 0});
+        if (runtimeChannels) v.insert(v.end(), {-qDrag, -qFriction});
+        v.push_back(PN);
         for (std::size_t k = 0; k < v.size(); ++k) os << (k ? "\t" : "") << v[k];
         return os.str();
     }
@@ -95,7 +113,7 @@ struct Model
     // energy.dat for rows i0 .. i1 (t = i h); rows from `staleFrom` on are spoiled.
     std::string file(int i0, int i1, int staleFrom = 1 << 30) const
     {
-        std::string text = std::string(header) + "\n";
+        std::string text = runtimeChannels ? runtimeHeader() + "\n" : std::string(header) + "\n";
         for (int i = i0; i <= i1; ++i) text += row(i * h, i >= staleFrom) + "\n";
         return text;
     }
@@ -566,4 +584,142 @@ TEST_F(EnergyBudgetTest, ProgramOptionsAndErrors)
     r = run("-threshold 0");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("-threshold"), std::string::npos) << r.err;
+}
+
+// The files of a run without run-time channels are those of the program before it read the channels
+// from the header: budget.csv and events.csv byte for byte as energyBudget at 38cd6c1 wrote them for
+// this very run (no tolerance: the same sums in the same order).
+TEST_F(EnergyBudgetTest, WithoutRunTimeChannelsTheCsvFilesAreAsBefore)
+{
+    ASSERT_TRUE(fs::exists(program)) << program << " is not built (cmake --build ... --target energyBudget)";
+    writeRestartedRun();
+    const auto r = run("");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_EQ(readFile(case_ / "postProcessing/energy/budget.csv"), R"(quantity,value,share,note
+tStart,0,,s
+tEnd,12,,s
+Wext_end,6,,external work put in at the end
+Wext_maxAbs,6,,max over time of |Wext|
+dissipated_WV,5,0.6675567423,
+dissipated_WVturb,1,0.1335113485,
+dissipated_WN_diffusion,1.25,0.1668891856,
+dissipated_WN_shifting,0.24,0.03204272363,
+dissipated_WN_tensile,0,0,
+dissipated_WN_artificial,0,0,
+dissipated_WN_wall,0,0,
+dissipated_WN,1.49,0.1989319092,sum of the WN parts
+dissipated_total,7.49,1,-(WV + WVturb + WN)
+dEM,-1.497807302,,EM(end) - EM0
+dEC,0.007807302063,,EC(end) - EC0
+residual_maxAbs,0.001,,at t = 6
+residual_relative,0.0001666666667,,relative to max|Wext|
+)");
+    EXPECT_EQ(readFile(case_ / "postProcessing/energy/events.csv"), R"(event,start,end,peakTime,peakRate,threshold,truncated,dissipated_WV,dissipated_WVturb,dissipated_WN_diffusion,dissipated_WN_shifting,dissipated_WN_tensile,dissipated_WN_artificial,dissipated_WN_wall,dissipated_WN,dissipated_total,share
+1,2.35070114,3.744775946,3,4.674326605,0.4674326605,0,1.956517693,0.9782588466,0.4891294233,0.02788149613,0,0,0,0.5170109194,3.451787459,0.4608527983
+2,7.025235052,9.148730946,8,3.012067103,0.4674326605,0,2.890763084,0,0.722690771,0.04246991787,0,0,0,0.7651606888,3.655923773,0.4881073128
+)");
+    EXPECT_NE(r.out.find("Closure: residual = (EM + EC - EM0 - EC0) - Wext - (WV + WVturb + WN)\n"), std::string::npos);
+}
+
+// A run-time pair term's channel (runtimePairTerm.H) is a pair of columns this program's registry has
+// never heard of: WN_drag (numerical, a part of WN) and Wfriction (physical, beside WN) at constant
+// powers. Each gets its row, its share and its events column, and the budget still closes.
+TEST_F(EnergyBudgetTest, RunTimeChannelsAreReadFromTheHeader)
+{
+    model_.runtimeChannels = true;
+    writeRestartedRun();
+    const sph::EnergySeries s = sph::readEnergySeries(case_ / "postProcessing/energy");
+    const std::vector<std::string> expected{"WV", "WVturb", "WN_diffusion", "WN_shifting", "WN_tensile", "WN_artificial",
+                                            "WN_wall", "WN_drag", "Wfriction", "WN"};
+    EXPECT_EQ(sph::dissipationChannels(s), expected);
+    EXPECT_TRUE(sph::isNumericalChannel("WN_drag"));
+    EXPECT_FALSE(sph::isNumericalChannel("Wfriction"));
+
+    const sph::EnergyBudget budget = sph::computeEnergyBudget(s);
+    const std::vector<double> d = model_.dissipated(T);
+    const double drag = model_.qDrag * T, friction = model_.qFriction * T;
+    const double total = d[0] + d[1] + d[7] + drag + friction;
+    // The works are the file's columns, exact to its 15 digits.
+    const double tol = 1e-9;
+    ASSERT_EQ(budget.channels.size(), expected.size());
+    EXPECT_NEAR(budget.channels[7].dissipated, drag, tol);
+    EXPECT_NEAR(budget.channels[7].share, drag / total, tol);
+    EXPECT_NEAR(budget.channels[8].dissipated, friction, tol);
+    EXPECT_NEAR(budget.channels[9].dissipated, d[7] + drag, tol);  // WN holds the drag, not the friction
+    EXPECT_NEAR(budget.dissipatedTotal, total, tol);
+    // The closure from the table: what the energy did, less the external work, plus all that was
+    // dissipated is the file's residual at the end (r0 sin(pi) = 0): a channel left out, or counted
+    // twice, would leave 0.12 or 0.36 J here.
+    EXPECT_NEAR(budget.dEM + budget.dEC - budget.wextEnd + budget.dissipatedTotal, model_.residual(T), tol);
+    EXPECT_NEAR(budget.residualRelative, r0 / (model_.P0 * T), 1e-12);
+    // D(t) carries the physical channel's power beside PN (which holds the drag's).
+    const std::vector<double> D = sph::dissipationRate(s);
+    EXPECT_NEAR(D[300], model_.rate(3.0) + model_.qDrag + model_.qFriction, 1e-9);
+
+    ASSERT_TRUE(fs::exists(program)) << program << " is not built (cmake --build ... --target energyBudget)";
+    const auto r = run("");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("    WN_drag                         0.36    4.52 %\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("    Wfriction                       0.12    1.51 %\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("- Wext - (WV + WVturb + Wfriction + WN)\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("D(t) = -(PV + PVturb + Pfriction + PN)"), std::string::npos) << r.out;
+    const auto csv = readBudgetCsv(case_ / "postProcessing/energy/budget.csv");
+    EXPECT_NEAR(csv.at("dissipated_WN_drag"), drag, 1e-8);
+    EXPECT_NEAR(csv.at("dissipated_Wfriction"), friction, 1e-8);
+    EXPECT_NEAR(csv.at("dissipated_total"), total, 1e-8);
+    const std::string events = readFile(case_ / "postProcessing/energy/events.csv");
+    EXPECT_NE(events.find(",dissipated_WN_wall,dissipated_WN_drag,dissipated_Wfriction,dissipated_WN,"), std::string::npos)
+        << events;
+    const std::string series = readFile(case_ / "postProcessing/energy/budgetSeries.dat");
+    EXPECT_NE(series.find("\t-Wfriction\t-WN\tresidual\tD\t-PV\t-PVturb\t-Pfriction\t-PN\t"), std::string::npos);
+    EXPECT_NE(series.find("\t-PN_drag"), std::string::npos);
+}
+
+// A numerical channel not named WN_<term> would be counted in WN and again beside it; a work column
+// without its power cannot be interpolated: both are errors naming the file, the line and the column.
+TEST_F(EnergyBudgetTest, ChannelColumnsThatBreakTheNamingRuleAreIOErrors)
+{
+    std::string text = model_.file(0, 3);
+    // WN of the third row (line 4) one larger than its parts.
+    std::istringstream lines(text);
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(lines, line);) rows.push_back(line);
+    std::vector<std::string> fields;
+    std::istringstream row(rows[3]);
+    for (std::string f; std::getline(row, f, '\t');) fields.push_back(f);
+    fields[13] = std::to_string(std::atof(fields[13].c_str()) + 1);
+    rows[3].clear();
+    for (std::size_t k = 0; k < fields.size(); ++k) rows[3] += (k ? "\t" : "") + fields[k];
+    std::string spoiled;
+    for (const auto& l : rows) spoiled += l + "\n";
+    fs::path file = write("postProcessing/energy/0/energy.dat", spoiled);
+    try
+    {
+        sph::readEnergySeries(case_ / "postProcessing/energy");
+        FAIL() << "no error on a WN that is not the sum of its parts";
+    }
+    catch (const sph::IOError& e)
+    {
+        EXPECT_EQ(fs::path(e.file()), file);
+        EXPECT_EQ(e.line(), 4);
+        EXPECT_EQ(e.keyword(), "WN");
+        EXPECT_NE(e.message().find("must be named WN_<term>"), std::string::npos) << e.what();
+    }
+
+    // Wfriction's power column missing from the header.
+    model_.runtimeChannels = true;
+    text = model_.file(0, 3);
+    text.replace(text.find("\tPfriction"), 10, "");
+    file = write("postProcessing/energy/0/energy.dat", text);
+    try
+    {
+        sph::readEnergySeries(case_ / "postProcessing/energy");
+        FAIL() << "no error on a work column without its power";
+    }
+    catch (const sph::IOError& e)
+    {
+        EXPECT_EQ(e.line(), 1);
+        EXPECT_EQ(e.keyword(), "Pfriction");
+        EXPECT_NE(e.message().find("Wfriction has no power column Pfriction"), std::string::npos) << e.what();
+    }
 }

@@ -709,3 +709,75 @@ TEST(BlockParticlesErrors, RegionOutsideTheTank)
     EXPECT_EQ(e3.keyword(), "regions/drop/radius");
     EXPECT_TRUE(contains(e3.message(), "z = ")) << e3.what();
 }
+
+// -- wall particles (wallParticles { layers N; })
+
+// 4 layers by default: the kernel's support 2 h = 4 dx at hByDx 2 (a fluid particle dx/2 from the wall
+// reaches 3.5 dx beyond it, the fourth layer's position).
+TEST(BlockParticles, WallLayersCoverTheKernelSupport)
+{
+    EXPECT_EQ(sph::wallLayersForSupport(2), 4);
+    EXPECT_EQ(sph::wallLayersForSupport(1.3), 3);  // 2.6 dx
+    EXPECT_EQ(readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }", "wallParticles { }\n")).wallLayers, 4);
+    EXPECT_EQ(readSpec(dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }")).wallLayers, 0);
+}
+
+// A box with walls all round: the lattice continued L layers out on every side, corners included:
+// (n + 2L)^2 - n^2 particles, all outside the tank, on the fluid's lattice, the nearest fluid particle
+// one spacing from the first layer.
+TEST(BlockParticles, WallParticlesSurroundTheBoxOnTheFluidLattice)
+{
+    const double dx = 0.005;
+    const std::string text = dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }", "wallParticles { layers 3; }\n");
+    const auto r = sph::generateParticles(readSpec(text), water, gravity);
+    const auto& w = r.walls.positions();
+    EXPECT_EQ(r.walls.name(), "walls");
+    ASSERT_EQ(w.size(), 26u * 26u - 20u * 20u);
+    ASSERT_EQ(r.walls.labelField("id").size(), w.size());
+    EXPECT_EQ(r.walls.labelField("id").back(), static_cast<sph::label>(w.size() - 1));
+    double nearestFluid = HUGE_VAL;
+    for (const auto& x : w)
+    {
+        EXPECT_TRUE(onLattice(x, sph::vector::Zero(), dx, 2)) << x.transpose();
+        EXPECT_TRUE(x[0] < 0 || x[0] > 0.1 || x[1] < 0 || x[1] > 0.1) << x.transpose();
+        EXPECT_GT(x[0], -3 * dx);
+        EXPECT_LT(x[1], 0.1 + 3 * dx);
+        for (const auto& f : r.fluid.positions()) nearestFluid = std::min(nearestFluid, (f - x).norm());
+    }
+    EXPECT_NEAR(nearestFluid, dx, 1e-12);
+}
+
+// Only sides of type wall get layers; a periodic axis's lattice is left as it is. In 3D the corners
+// and edges are filled too.
+TEST(BlockParticles, WallParticlesOnlyOnWallSides3D)
+{
+    const std::string text = "dimension 3;\ndx 0.01;\n"
+                             "tank { min (0 0 0); max (0.1 0.05 0.04); boundary { xMin periodic; xMax periodic; yMin wall; "
+                             "yMax open; zMin wall; zMax wall; } }\n"
+                             "regions { water { type box; min (0 0 0); max (0.1 0.02 0.04); } }\n"
+                             "wallParticles { layers 2; }\n";
+    const auto r = sph::generateParticles(readSpec(text), water, gravity);
+    // x: 10 nodes; y: 2 below + 5; z: 2 + 4 + 2. All of those but the 10 x 5 x 4 inside.
+    EXPECT_EQ(r.walls.size(), 10u * 7u * 8u - 10u * 5u * 4u);
+    for (const auto& x : r.walls.positions())
+    {
+        EXPECT_GT(x[0], 0.0);
+        EXPECT_LT(x[0], 0.1);
+        EXPECT_LT(x[1], 0.05);  // none above the open top
+    }
+}
+
+TEST(BlockParticles, WallParticlesErrorsNameTheKeyword)
+{
+    const std::string bad = dict2D("0.005", "water { type box; min (0 0 0); max (0.1 0.05 0); }", "wallParticles\n{\n    layers 0;\n}\n");
+    const IOError e = expectIOError([&] { readSpec(bad); });
+    EXPECT_EQ(e.keyword(), "wallParticles/layers");
+    EXPECT_EQ(e.line(), lineOf(bad, "layers 0"));
+    EXPECT_TRUE(contains(e.message(), "between 1 and 100 layers")) << e.what();
+
+    const std::string periodic = "dimension 2;\ndx 0.01;\n"
+                                 "tank { min (0 0 0); max (0.1 0.1 0); boundary { xMin periodic; xMax periodic; yMin periodic; "
+                                 "yMax periodic; } }\n"
+                                 "regions { water { type box; min (0 0 0); max (0.1 0.05 0); } }\nwallParticles { }\n";
+    EXPECT_TRUE(contains(expectIOError([&] { readSpec(periodic); }).message(), "no side of type wall"));
+}

@@ -3,6 +3,8 @@
 // doc/architecture.md, "Boundary models", has the measurements.)
 #include "solverTestCases.H"
 
+#include "blockParticles.H"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -97,6 +99,25 @@ TEST(WallParticles, StillBoxTank)
     // The mirror ghosts' bounds for this tank (testHydrostatic: spurious velocities under 1 % of
     // sqrt(gH), the bottom pressure within 1 %); measured 7e-3 and +0.4 %. The 1e-3 is not met
     // by either model at this resolution.
+    EXPECT_LT(r.maxSpeed, 1e-2);
+    EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
+}
+
+// The same tank made as a case makes it: blockParticles' fluid and its wall particles (wallParticles {
+// }, the default 4 layers that cover the kernel's support), on all four sides, the lid included.
+TEST(WallParticles, StillBoxTankFromBlockParticles)
+{
+    const double H = 0.1, c0 = 15;
+    const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::parse(
+        "dimension 2;\ndx 0.005;\n"
+        "tank { min (0 0 0); max (0.2 0.15 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.2 0.1 0); } }\n"
+        "wallParticles { }\n",
+        "blockParticlesDict"));
+    const BlockParticlesResult made = generateParticles(spec, TransportProperties{rho0, nu, c0}, vector(0, -g, 0));
+    EXPECT_EQ(spec.wallLayers, 4);
+    const StillResult r = runStill(spec.tank, made.fluid, made.walls, c0, 0.0, H, 0.5);
+    // The bounds and their reason as in StillBoxTank (the mirror ghosts' bounds of testHydrostatic).
     EXPECT_LT(r.maxSpeed, 1e-2);
     EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
 }

@@ -1,5 +1,6 @@
 // blockParticles: fills the fluid regions of system/blockParticlesDict with particles on a regular
-// lattice and writes the 0/ time folder (and constant/tank, the box and walls the solver reads).
+// lattice and writes the 0/ time folder (and constant/tank, the box and walls the solver reads); with
+// wallParticles { layers 4; } also the set 0/walls of fixed wall particles outside the tank's walls.
 #include "application.H"
 #include "blockParticles.H"
 #include "caseProperties.H"
@@ -69,7 +70,9 @@ int main(int argc, char** argv)
         uniformTime.set("index", 0L);
         uniformTime.set("deltaT", 0.0);
         uniformTime.set("deltaT0", 0.0);
-        writeTimeFolder(caseDir, "0", {&fluid}, uniformTime, options);
+        std::vector<const ParticleSet*> sets{&fluid};
+        if (result.walls.size() > 0) sets.push_back(&result.walls);
+        writeTimeFolder(caseDir, "0", sets, uniformTime, options);
         writeTank(caseDir, spec.tank);
 
         // What was made.
@@ -91,8 +94,13 @@ int main(int argc, char** argv)
         std::cout << "    bounding box of particle centres: (" << lo.transpose() << ") (" << hi.transpose() << ")\n"
                   << "    total mass: " << std::setprecision(10) << mass << (spec.tank.dimension == 2 ? " (per unit depth)" : "")
                   << "\n"
-                  << "    max initial pressure: " << pMax << "\n"
-                  << "Written " << (caseDir / "0" / fluid.name()).string() << " and constant/tank\n";
+                  << "    max initial pressure: " << pMax << "\n";
+        if (result.walls.size() > 0)
+            std::cout << "Particle set 'walls': " << result.walls.size() << " wall particles, " << spec.wallLayers
+                      << " layers (for sphSchemes' walls { model fixedParticles; })\n";
+        std::cout << "Written " << (caseDir / "0" / fluid.name()).string()
+                  << (result.walls.size() > 0 ? ", " + (caseDir / "0" / result.walls.name()).string() : std::string())
+                  << " and constant/tank\n";
         return app.end();
     });
 }
