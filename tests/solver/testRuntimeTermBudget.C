@@ -44,7 +44,7 @@ TEST(RuntimeTermBudget, TheTableListsTheRunTimeChannelAndTheBudgetCloses)
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() / ("sloshSPH_testRuntimeTermBudget_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
-    FunctionObjectList fos(Dictionary::parse("energy { type energy; writeInterval 10; }", "<functions>"),
+    FunctionObjectList fos(Dictionary::parse("energy { type energy; writeInterval 1; }", "<functions>"),
                            FunctionObjectContext{dir, "0", 15});
     FlowSolver<2> solver(settings, fluid);
     const auto e0 = solver.energies();
@@ -52,9 +52,13 @@ TEST(RuntimeTermBudget, TheTableListsTheRunTimeChannelAndTheBudgetCloses)
     const double end = 0.25 * 2 * M_PI / std::sqrt(g * k * std::tanh(k * H));
     double t = 0;
     long index = 0;
+    double lastWork = 0;  // the drag's work as the last row booked it
     while (t < end - 1e-12)
     {
-        t += solver.step(t, end - t, [&] { fos.execute(SolverFlowView<2>(solver, t, index), false, false); });
+        t += solver.step(t, end - t, [&] {
+            fos.execute(SolverFlowView<2>(solver, t, index), false, false);
+            lastWork = solver.works()[channel];
+        });
         ++index;
     }
     fos.flush();
@@ -71,7 +75,7 @@ TEST(RuntimeTermBudget, TheTableListsTheRunTimeChannelAndTheBudgetCloses)
     ASSERT_NE(drag, budget.channels.end()) << table.str();
     EXPECT_NE(table.str().find("    WN_drag "), std::string::npos) << table.str();
     // Its work is the solver's (the file's 15 digits), a sizeable share of what was dissipated.
-    EXPECT_NEAR(drag->dissipated, -solver.works()[channel], 1e-12 * std::abs(solver.works()[channel]));
+    EXPECT_NEAR(drag->dissipated, -lastWork, 1e-12 * std::abs(lastWork));
     EXPECT_GT(drag->share, 0.05);
     // WN holds it: the sum of its parts.
     double parts = 0;

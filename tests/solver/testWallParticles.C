@@ -122,4 +122,43 @@ TEST(WallParticles, StillBoxTankFromBlockParticles)
     EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
 }
 
+// The Martin & Moyce collapse of testDamBreak (a column a wide and 2a high, a = 2.25 in, tank 6a x 2.5a,
+// deltaSPH, c0 = 25 m/s, a/dx = 10) with blockParticles' wall particles against mirror ghosts: the
+// front Z = x_front/a at T = t sqrt(2g/a) = 1, 2, 3 (before it reaches the far wall at Z = 6).
+TEST(WallParticles, DamBreakFrontAsWithMirrorGhosts)
+{
+    const double a = 2.25 * 0.0254, c0 = 25;
+    const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::parse(
+        "dimension 2;\ndx " + std::to_string(a / 10) + ";\n"
+        "tank { min (0 0 0); max (" + std::to_string(6 * a) + " " + std::to_string(2.5 * a) + " 0); "
+        "boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { column { type box; min (0 0 0); max (" + std::to_string(a) + " " + std::to_string(2 * a) + " 0); } }\n"
+        "wallParticles { }\n",
+        "blockParticlesDict"));
+    const BlockParticlesResult made = generateParticles(spec, TransportProperties{rho0, nu, c0}, vector(0, -g, 0));
+    const double timeScale = std::sqrt(a / (2 * g));
+    auto fronts = [&](const std::string& walls) {
+        FlowSolver<2> solver(makeSettings(spec.tank, presetText("deltaSPH", walls), rho0, nu, c0, vector(0, -g, 0)), made.fluid);
+        if (!walls.empty()) solver.setWallParticles(made.walls);
+        std::vector<double> Z;
+        double t = 0;
+        for (double T : {1.0, 2.0, 3.0})
+        {
+            while (t < T * timeScale - 1e-12) t += solver.step(t, T * timeScale - t);
+            double front = 0;
+            for (const auto& x : solver.state().x) front = std::max(front, x[0]);
+            Z.push_back((front + 0.5 * spec.tank.dx) / a);  // the toe, as testDamBreak measures it
+        }
+        return Z;
+    };
+    const std::vector<double> ghosts = fronts(""), particles = fronts("walls { model fixedParticles; }");
+    for (std::size_t k = 0; k < ghosts.size(); ++k)
+    {
+        std::cout << "T " << k + 1 << ": Z mirror ghosts " << ghosts[k] << ", fixed wall particles " << particles[k]
+                  << " (" << 100 * (particles[k] / ghosts[k] - 1) << " %)\n";
+        // The bound: the same front within 5 %.
+        EXPECT_NEAR(particles[k] / ghosts[k], 1.0, 0.05) << "T = " << k + 1;
+    }
+}
+
 } // namespace
