@@ -1,5 +1,6 @@
 // Fixed wall particles (walls { model fixedParticles; }, Adami, Hu & Adams 2012): a still box tank
-// stays still with the hydrostatic pressure, as with mirror ghosts. (A circular tank does not yet:
+// stays still with the hydrostatic pressure, as with mirror ghosts, made by hand or by blockParticles;
+// the dam break front is that of the mirror ghosts. (A circular tank does not yet:
 // doc/architecture.md, "Boundary models", has the measurements.)
 #include "solverTestCases.H"
 
@@ -156,7 +157,8 @@ TEST(WallParticles, DamBreakFrontAsWithMirrorGhosts)
     {
         std::cout << "T " << k + 1 << ": Z mirror ghosts " << ghosts[k] << ", fixed wall particles " << particles[k]
                   << " (" << 100 * (particles[k] / ghosts[k] - 1) << " %)\n";
-        // The bound: the same front within 5 %.
+        // The bound: the same front within 5 %. Measured: the wall particles' front lags by 3.8,
+        // 3.8 and 2.8 % at a/dx = 10, by 3.0, 1.8 and 1.6 % at a/dx = 20 (converging towards the ghosts').
         EXPECT_NEAR(particles[k] / ghosts[k], 1.0, 0.05) << "T = " << k + 1;
     }
 }
