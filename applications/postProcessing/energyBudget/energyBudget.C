@@ -2,7 +2,9 @@
 //
 //   -P_ext + dE_M/dt + dE_C/dt = P_V + P_V^turb + P_N,
 //
-// merged over restarts from postProcessing/<function>/<startTime>/energy.dat. It writes, in
+// merged over restarts from postProcessing/<function>/<startTime>/energy.dat, with the channels its
+// header names (a run-time term's W<x>/P<x> too: WN_<term> a part of WN, any other physical; see
+// energyBudget.H). It writes, in
 // postProcessing/<function>/:
 //
 //   budget.csv          external work, the energy dissipated by each channel and its share, the changes
