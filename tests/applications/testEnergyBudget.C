@@ -168,6 +168,21 @@ protected:
         fs::create_directories(case_ / dir / "notATime");  // ignored
     }
 
+    // The IOError that reading this case's energy output throws (a test failure when none is thrown).
+    sph::IOError readError(const std::string& what) const
+    {
+        try
+        {
+            sph::readEnergySeries(case_ / "postProcessing/energy");
+        }
+        catch (const sph::IOError& e)
+        {
+            return e;
+        }
+        ADD_FAILURE() << "no error on " << what;
+        return sph::IOError("", 0, "", "");
+    }
+
     sph::testing::ProgramOutput run(const std::string& arguments) const
     {
         return sph::testing::runCaptured(program + " -case " + case_.string() + " " + arguments, case_);
@@ -408,13 +423,8 @@ TEST_F(EnergyBudgetTest, MalformedRowsAreIOErrorsNamingFileAndLine)
     std::string bad = model_.row(3 * h);
     bad.erase(bad.rfind('\t'));
     fs::path file = write("postProcessing/energy/0/energy.dat", text + bad + "\n" + model_.row(4 * h) + "\n");
-    try
     {
-        sph::readEnergySeries(case_ / "postProcessing/energy");
-        FAIL() << "no error on a short row";
-    }
-    catch (const sph::IOError& e)
-    {
+        const sph::IOError e = readError("a short row");
         EXPECT_EQ(fs::path(e.file()), file);
         EXPECT_EQ(e.line(), 5);
         EXPECT_NE(e.message().find("expected 24 columns"), std::string::npos) << e.what();
@@ -426,13 +436,8 @@ TEST_F(EnergyBudgetTest, MalformedRowsAreIOErrorsNamingFileAndLine)
     for (int k = 0; k < 6; ++k) at = row.find('\t', at) + 1;
     row.replace(at, row.find('\t', at) - at, "1.5abc");
     file = write("postProcessing/energy/0/energy.dat", model_.file(0, 1) + row + "\n");
-    try
     {
-        sph::readEnergySeries(case_ / "postProcessing/energy");
-        FAIL() << "no error on a field that is not a number";
-    }
-    catch (const sph::IOError& e)
-    {
+        const sph::IOError e = readError("a field that is not a number");
         EXPECT_EQ(e.line(), 4);
         EXPECT_NE(e.message().find("(WV): '1.5abc' is not a finite number"), std::string::npos) << e.what();
     }
@@ -693,13 +698,8 @@ TEST_F(EnergyBudgetTest, ChannelColumnsThatBreakTheNamingRuleAreIOErrors)
     std::string spoiled;
     for (const auto& l : rows) spoiled += l + "\n";
     fs::path file = write("postProcessing/energy/0/energy.dat", spoiled);
-    try
     {
-        sph::readEnergySeries(case_ / "postProcessing/energy");
-        FAIL() << "no error on a WN that is not the sum of its parts";
-    }
-    catch (const sph::IOError& e)
-    {
+        const sph::IOError e = readError("a WN that is not the sum of its parts");
         EXPECT_EQ(fs::path(e.file()), file);
         EXPECT_EQ(e.line(), 4);
         EXPECT_EQ(e.keyword(), "WN");
@@ -711,13 +711,8 @@ TEST_F(EnergyBudgetTest, ChannelColumnsThatBreakTheNamingRuleAreIOErrors)
     text = model_.file(0, 3);
     text.replace(text.find("\tPfriction"), 10, "");
     file = write("postProcessing/energy/0/energy.dat", text);
-    try
     {
-        sph::readEnergySeries(case_ / "postProcessing/energy");
-        FAIL() << "no error on a work column without its power";
-    }
-    catch (const sph::IOError& e)
-    {
+        const sph::IOError e = readError("a work column without its power");
         EXPECT_EQ(e.line(), 1);
         EXPECT_EQ(e.keyword(), "Pfriction");
         EXPECT_NE(e.message().find("Wfriction has no power column Pfriction"), std::string::npos) << e.what();
