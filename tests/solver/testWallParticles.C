@@ -1,7 +1,10 @@
 // Fixed wall particles (walls { model fixedParticles; }, Adami, Hu & Adams 2012): a still box tank
-// stays still with the hydrostatic pressure, as with mirror ghosts. (A circular tank does not yet:
+// stays still with the hydrostatic pressure, as with mirror ghosts, made by hand or by blockParticles;
+// the dam break front is that of the mirror ghosts. (A circular tank does not yet:
 // doc/architecture.md, "Boundary models", has the measurements.)
 #include "solverTestCases.H"
+
+#include "blockParticles.H"
 
 #include <gtest/gtest.h>
 
@@ -99,6 +102,65 @@ TEST(WallParticles, StillBoxTank)
     // by either model at this resolution.
     EXPECT_LT(r.maxSpeed, 1e-2);
     EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
+}
+
+// The same tank made as a case makes it: blockParticles' fluid and its wall particles (wallParticles {
+// }, the default 4 layers that cover the kernel's support), on all four sides, the lid included.
+TEST(WallParticles, StillBoxTankFromBlockParticles)
+{
+    const double H = 0.1, c0 = 15;
+    const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::parse(
+        "dimension 2;\ndx 0.005;\n"
+        "tank { min (0 0 0); max (0.2 0.15 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { water { type box; min (0 0 0); max (0.2 0.1 0); } }\n"
+        "wallParticles { }\n",
+        "blockParticlesDict"));
+    const BlockParticlesResult made = generateParticles(spec, TransportProperties{rho0, nu, c0}, vector(0, -g, 0));
+    EXPECT_EQ(spec.wallLayers, 4);
+    const StillResult r = runStill(spec.tank, made.fluid, made.walls, c0, 0.0, H, 0.5);
+    // The bounds and their reason as in StillBoxTank (the mirror ghosts' bounds of testHydrostatic).
+    EXPECT_LT(r.maxSpeed, 1e-2);
+    EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
+}
+
+// The Martin & Moyce collapse of testDamBreak (a column a wide and 2a high, a = 2.25 in, tank 6a x 2.5a,
+// deltaSPH, c0 = 25 m/s, a/dx = 10) with blockParticles' wall particles against mirror ghosts: the
+// front Z = x_front/a at T = t sqrt(2g/a) = 1, 2, 3 (before it reaches the far wall at Z = 6).
+TEST(WallParticles, DamBreakFrontAsWithMirrorGhosts)
+{
+    const double a = 2.25 * 0.0254, c0 = 25;
+    const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::parse(
+        "dimension 2;\ndx " + std::to_string(a / 10) + ";\n"
+        "tank { min (0 0 0); max (" + std::to_string(6 * a) + " " + std::to_string(2.5 * a) + " 0); "
+        "boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+        "regions { column { type box; min (0 0 0); max (" + std::to_string(a) + " " + std::to_string(2 * a) + " 0); } }\n"
+        "wallParticles { }\n",
+        "blockParticlesDict"));
+    const BlockParticlesResult made = generateParticles(spec, TransportProperties{rho0, nu, c0}, vector(0, -g, 0));
+    const double timeScale = std::sqrt(a / (2 * g));
+    auto fronts = [&](const std::string& walls) {
+        FlowSolver<2> solver(makeSettings(spec.tank, presetText("deltaSPH", walls), rho0, nu, c0, vector(0, -g, 0)), made.fluid);
+        if (!walls.empty()) solver.setWallParticles(made.walls);
+        std::vector<double> Z;
+        double t = 0;
+        for (double T : {1.0, 2.0, 3.0})
+        {
+            while (t < T * timeScale - 1e-12) t += solver.step(t, T * timeScale - t);
+            double front = 0;
+            for (const auto& x : solver.state().x) front = std::max(front, x[0]);
+            Z.push_back((front + 0.5 * spec.tank.dx) / a);  // the toe, as testDamBreak measures it
+        }
+        return Z;
+    };
+    const std::vector<double> ghosts = fronts(""), particles = fronts("walls { model fixedParticles; }");
+    for (std::size_t k = 0; k < ghosts.size(); ++k)
+    {
+        std::cout << "T " << k + 1 << ": Z mirror ghosts " << ghosts[k] << ", fixed wall particles " << particles[k]
+                  << " (" << 100 * (particles[k] / ghosts[k] - 1) << " %)\n";
+        // The bound: the same front within 5 %. Measured: the wall particles' front lags by 3.8,
+        // 3.8 and 2.8 % at a/dx = 10, by 3.0, 1.8 and 1.6 % at a/dx = 20 (converging towards the ghosts').
+        EXPECT_NEAR(particles[k] / ghosts[k], 1.0, 0.05) << "T = " << k + 1;
+    }
 }
 
 } // namespace
