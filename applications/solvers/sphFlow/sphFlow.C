@@ -264,8 +264,12 @@ private:
     std::string carriedSummary() const
     {
         std::ostringstream os;
+        const bool wallModel = solver_->settings().schemes.walls.model == WallCondition::Model::fixedParticles;
         for (const auto& set : start_.carriedSets)
-            os << "Particle set " << set.name() << " (" << set.size() << " particles): no model acts on it; written unchanged\n";
+            os << "Particle set " << set.name() << " (" << set.size() << " particles): "
+               << (wallModel && set.name() == "walls" ? "the fixed wall particles (walls { model fixedParticles; })"
+                                                      : "no model acts on it")
+               << "; written unchanged\n";
         const std::set<std::string> computed{"positions", "U", "rho", "p", "m", "id"};
         std::string extra;
         for (const auto& [n, f] : start_.fluid.scalarFields()) if (!computed.count(n)) extra += " " + n;
