@@ -2,6 +2,7 @@
 // sphPostProcess recomputes them from the stored time folders and gets the run's own rows; and
 // startFrom startTime finds a folder by its value.
 #include "programRunner.H"
+#include "smallCase.H"
 #include "fieldIO.H"
 #include "timeFolders.H"
 
@@ -23,12 +24,7 @@ const std::string bin = SLOSHSPH_BIN_DIR;
 using sph::testing::readFile;
 using sph::testing::runLogged;
 
-void writeFile(const fs::path& p, const std::string& text)
-{
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << "FoamFile { version 2.0; format ascii; class dictionary; object " << p.filename().string()
-                     << "; }\n" << text;
-}
+using sph::testing::writeDictionary;
 
 const std::string functions =
     "functions\n{\n"
@@ -50,18 +46,9 @@ std::string controlDict(double endTime, const std::string& startFrom = "latestTi
 // A small sloshing tank (a meniscus sets the water moving), deltaSPH.
 fs::path makeCase(const std::string& name)
 {
-    const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testSphPostProcess_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    writeFile(dir / "system/blockParticlesDict",
-              "dimension 2; dx 0.004;\n"
-              "tank { min (0 0 0); max (0.08 0.08 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
-              "regions { water { type box; min (0 0 0); max (0.08 0.04 0); meniscus { height 8 [mm]; width 12 [mm]; } } }\n");
-    writeFile(dir / "constant/transportProperties", "rho0 1000; nu 1e-6; c0 10;\n");
-    writeFile(dir / "constant/g", "value (0 -9.81 0);\n");
-    writeFile(dir / "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/deltaSPH\"\n");
-    writeFile(dir / "system/controlDict", controlDict(0.01));
-    EXPECT_EQ(runLogged(bin + "/blockParticles -case " + dir.string(), dir / "log.blockParticles"), 0);
-    return dir;
+    return sph::testing::makeSmallCase("testSphPostProcess_" + name, controlDict(0.01),
+                                       "meniscus { height 8 [mm]; width 12 [mm]; } ",
+                                       "#includeEtc \"caseDicts/sphSchemes/deltaSPH\"\n");
 }
 
 std::vector<std::string> dataRows(const fs::path& file)
@@ -122,12 +109,12 @@ TEST(SphPostProcess, RecomputesTheRunsOwnRowsFromTheTimeFolders)
 TEST(SphFlow, StartFromStartTimeFindsTheFolderByValue)
 {
     const fs::path dir = makeCase("startTime");
-    writeFile(dir / "system/controlDict", controlDict(4e-7, "latestTime", "writeControl timeStep; writeInterval 1; maxDeltaT 2e-7;"));
+    writeDictionary(dir / "system/controlDict", controlDict(4e-7, "latestTime", "writeControl timeStep; writeInterval 1; maxDeltaT 2e-7;"));
     ASSERT_EQ(runLogged(bin + "/sphFlow -case " + dir.string(), dir / "log.sphFlow"), 0) << readFile(dir / "log.sphFlow");
     ASSERT_TRUE(fs::exists(dir / "2e-07")) << readFile(dir / "log.sphFlow");
     fs::remove_all(dir / "4e-07");
     fs::remove_all(dir / "postProcessing");
-    writeFile(dir / "system/controlDict",
+    writeDictionary(dir / "system/controlDict",
               "startTime 2e-7;\n" + controlDict(4e-7, "startTime", "writeControl timeStep; writeInterval 1; maxDeltaT 2e-7;"));
     ASSERT_EQ(runLogged(bin + "/sphFlow -case " + dir.string(), dir / "log.restart"), 0) << readFile(dir / "log.restart");
     EXPECT_NE(readFile(dir / "log.restart").find("Starting from time 2e-07"), std::string::npos) << readFile(dir / "log.restart");

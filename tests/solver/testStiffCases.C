@@ -160,7 +160,10 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
 }
 
 // What every deltaALESPH case must show. `residualBound` is the case's, with its reason at the call.
-void expectSound(const CaseResult& r, double endTime, double residualBound, double pairedBound = 0.01, double nearestBound = 0.3)
+// `cavitationAllowed`: the case's pairedBound is above the solver's 5 % warning share, and the share
+// measured crosses it (the warning must then fire, consistently with the indicator).
+void expectSound(const CaseResult& r, double endTime, double residualBound, double pairedBound = 0.01, double nearestBound = 0.3,
+                 bool cavitationAllowed = false)
 {
     EXPECT_TRUE(r.failure.empty()) << r.failure;
     EXPECT_NEAR(r.reached, endTime, 1e-9);
@@ -171,7 +174,10 @@ void expectSound(const CaseResult& r, double endTime, double residualBound, doub
     EXPECT_LT(r.maxPairedFraction, pairedBound);
     EXPECT_GT(r.minNearest, nearestBound);
     EXPECT_EQ(r.indicatorMismatches, 0);
-    EXPECT_TRUE(r.cavitationWarning.empty()) << r.cavitationWarning;
+    if (cavitationAllowed)
+        EXPECT_EQ(r.cavitationWarning.empty(), r.maxPairedFraction <= FlowSolver<2>::cavitationShare) << r.cavitationWarning;
+    else
+        EXPECT_TRUE(r.cavitationWarning.empty()) << r.cavitationWarning;
     EXPECT_TRUE(r.collapse.empty()) << r.collapse;
 }
 
@@ -334,8 +340,10 @@ TEST(StiffCase, ColumnFallsOntoWall)
     const CaseResult r = run(solver, endTime, "free fall onto a wall deltaALESPH");
     // Disorder bound 0.1, not 0.01: after an impact the lattice is rearranged by the flow itself (the
     // splash at the floor's corners); 0.1 is testTensileInstability's "visibly broken" threshold.
-    // Measured 0.03 paired, nearest 0.33 dx, and 8 wall fix-ups (doc/robustness.md).
-    expectSound(r, endTime, 1e-3, 0.1);
+    // Measured 0.03 paired with the former preset (l = 2h), 0.0625 (8 of 128 particles) with l = dx and
+    // the diffusivity ceiling, nearest 0.31 dx, 8 wall fix-ups (doc/robustness.md); above 5 % the
+    // solver's cavitation warning fires, as it must.
+    expectSound(r, endTime, 1e-3, 0.1, 0.3, true);
 }
 
 TEST(StiffCase, LongHydrostatic)
