@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -280,6 +281,25 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
     }
     const FluidLattice lattice = fluidLattice(spec);
     const std::array<long, 3>& n = lattice.count;
+    // A tank that is no whole number of spacings between two walls leaves the lattice dx/2 from one of
+    // them only: at the other the particles sit further out, and mirror ghosts see a gap there (a
+    // density deficit at the wall). Measured on the flagship's first 0.1 s at dx = 3 mm (0.1 m = 33.3 dx):
+    // the energy budget's residual reached 15 % of the work put in, against 3e-4 to 5e-4 at 4 and 5 mm,
+    // which divide the tank's width (doc/robustness.md). Allowed (any dx is asked for), but said.
+    for (int a = 0; a < dim; ++a)
+    {
+        if (tank.side(a, false) != BoundaryType::wall || tank.side(a, true) != BoundaryType::wall) continue;
+        const double cells = (tank.max[a] - tank.min[a]) / dx;
+        if (isWholeNumberOfSpacings(cells)) continue;
+        const double farGap = lattice.origin[a] == tank.min[a]
+                                  ? (tank.max[a] - tank.min[a]) / dx - static_cast<double>(n[static_cast<std::size_t>(a)]) + 0.5
+                                  : (lattice.origin[a] - tank.min[a]) / dx + 0.5;
+        std::cerr << "--> sloshSPH Warning: the tank is " << cells << " spacings along " << axisName(a)
+                  << ", not a whole number: the particles next to its " << axisName(a)
+                  << (lattice.origin[a] == tank.min[a] ? "Max" : "Min") << " wall sit " << farGap
+                  << " dx from it, not 0.5 dx (a gap the mirror walls see wherever the fluid touches that wall;"
+                     " choose a dx that divides the tank if it does)\n";
+    }
 
     // Distance from a point to the nearest side wall (walls normal to a horizontal axis).
     auto sideWallDistance = [&](const vector& x) {

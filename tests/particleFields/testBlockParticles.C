@@ -116,6 +116,23 @@ TEST(BlockParticles, ReadsUnits)
 
 // -- the lattice
 
+// The dict2D tank is 0.1 m wide between walls: at dx = 3 mm (33.3 spacings) the water filling it sits
+// 0.5 dx from the xMin wall and (33.33 - 33 + 0.5) dx = 0.83 dx from the xMax wall, which is said; at
+// 2.5 mm (40 spacings) both are 0.5 dx and nothing is said.
+TEST(BlockParticles, ATankThatIsNoWholeNumberOfSpacingsIsSaid)
+{
+    auto warnings = [](const char* dx) {
+        const BlockParticlesSpec s = readSpec(dict2D(dx, "water { type box; min (0 0 0); max (0.1 0.05 0); }", "hydrostatic no;\n"));
+        ::testing::internal::CaptureStderr();
+        sph::generateParticles(s, water, gravity);
+        return ::testing::internal::GetCapturedStderr();
+    };
+    const std::string off = warnings("0.003");
+    EXPECT_NE(off.find("33.3"), std::string::npos) << off;
+    EXPECT_NE(off.find("xMax wall sit 0.83"), std::string::npos) << off;
+    EXPECT_EQ(warnings("0.0025"), "");
+}
+
 TEST(BlockParticles, Box2DCountSpacingAndPositions)
 {
     const double dx = 0.005;
