@@ -19,6 +19,7 @@
 // must be named by the solver itself, by a FlowFailure message or its numerical-cavitation warning.
 #include "energyFunctionObject.H"
 #include "solverTestCases.H"
+#include "tankShape.H"
 #include "timeStepWatch.H"
 
 #include <gtest/gtest.h>
@@ -60,18 +61,22 @@ struct CaseResult
     double maxPairedShare = 0;     // the solver's indicator, largest over the samples
     std::string cavitationWarning; // the solver's warning at the sample where it was largest, if any
     std::string collapse;          // TimeStepWatch's message, empty when none
+    // Where the paired particles were at the sample with the largest paired fraction (printed only):
+    // by free-surface flag, within dx of a wall, in tension (p < 0).
+    long pairedSurface = 0, pairedBand = 0, pairedInterior = 0, pairedAtWall = 0, pairedInTension = 0;
     double relResidual() const { return maxResidual / energyScale; }
 };
 
 // The disorder indicator of a state: the fraction of particles whose nearest neighbour is closer than
 // dx/2, and the smallest nearest distance, in dx (brute force: the cases have at most a few hundred).
 template<int D>
-void disorder(const FlowSolver<D>& solver, double dx, double& paired, double& nearest)
+void disorder(const FlowSolver<D>& solver, double dx, double& paired, double& nearest, std::vector<std::size_t>* which = nullptr)
 {
     const auto& x = solver.state().x;
     const std::size_t N = x.size();
     long count = 0;
     nearest = HUGE_VAL;
+    if (which) which->clear();
     for (std::size_t i = 0; i < N; ++i)
     {
         double d2 = HUGE_VAL;
@@ -79,7 +84,11 @@ void disorder(const FlowSolver<D>& solver, double dx, double& paired, double& ne
             if (j != i) d2 = std::min(d2, (x[i] - x[j]).squaredNorm());
         const double d = std::sqrt(d2) / dx;
         nearest = std::min(nearest, d);
-        if (d < 0.5) ++count;
+        if (d < 0.5)
+        {
+            ++count;
+            if (which) which->push_back(i);
+        }
     }
     paired = static_cast<double>(count) / static_cast<double>(N);
 }
@@ -104,9 +113,28 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
     const std::clock_t start = std::clock();
     double t = 0;
     TimeStepWatch watch;
+    const char* fraction = std::getenv("SLOSHSPH_STIFF_STEP_FRACTION");
+    const double stepFraction = fraction ? std::atof(fraction) : 1.0;
+    std::vector<std::size_t> which;
     auto sample = [&] {
         double paired, nearest;
-        disorder(solver, dx, paired, nearest);
+        disorder(solver, dx, paired, nearest, &which);
+        if (paired > r.maxPairedFraction)
+        {
+            const auto& flags = solver.surfaceFlags();
+            const ParticleSet now = solver.toParticleSet();
+            const auto& p = now.scalarField("p");
+            r.pairedSurface = r.pairedBand = r.pairedInterior = r.pairedAtWall = r.pairedInTension = 0;
+            for (std::size_t i : which)
+            {
+                const SurfaceFlag f = flags.empty() ? SurfaceFlag::interior : flags[i];
+                ++(f == SurfaceFlag::surface ? r.pairedSurface : f == SurfaceFlag::band ? r.pairedBand : r.pairedInterior);
+                vector xi = vector::Zero();
+                for (int k = 0; k < D; ++k) xi[k] = solver.state().x[i][k];
+                if (-tankWallDistance(solver.settings().tank, xi) < dx) ++r.pairedAtWall;
+                if (p[i] < 0) ++r.pairedInTension;
+            }
+        }
         r.maxPairedFraction = std::max(r.maxPairedFraction, paired);
         r.minNearest = std::min(r.minNearest, nearest);
         const auto d = solver.diagnostics();
@@ -121,7 +149,10 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
     {
         while (t < endTime - 1e-12)
         {
-            const double dt = solver.step(t, endTime - t);
+            // SLOSHSPH_STIFF_STEP_FRACTION (a measurement, doc/robustness.md): each step at most that share
+            // of the last stable one, to tell the time error from the rest of a residual.
+            const double dtMax = stepFraction < 1 && r.steps > 0 ? std::min(endTime - t, stepFraction * solver.lastStableDeltaT()) : endTime - t;
+            const double dt = solver.step(t, dtMax);
             t += dt;
             ++r.steps;
             if (r.collapse.empty())
@@ -153,7 +184,9 @@ CaseResult run(FlowSolver<D>& solver, double endTime, const std::string& name, d
               << r.cpu << " s; residual " << r.maxResidual << " of scale " << r.energyScale << " = " << r.relResidual()
               << "; paired fraction " << r.maxPairedFraction << ", min nearest " << r.minNearest << " dx; min dt/acoustic "
               << r.minDtOverAcoustic << " (" << r.minDtLimit << ", t = " << r.minDtTime << "); pMin " << r.pMin << "; dt violations " << r.dtViolations << "; wall fix-ups "
-              << r.reflections << "; solver's paired share " << r.maxPairedShare
+              << r.reflections << "; paired at surface/band/interior " << r.pairedSurface << "/" << r.pairedBand << "/"
+              << r.pairedInterior << ", within dx of a wall " << r.pairedAtWall << ", in tension " << r.pairedInTension
+              << "; solver's paired share " << r.maxPairedShare
               << (r.cavitationWarning.empty() ? std::string() : "; WARNING: " + r.cavitationWarning)
               << (r.collapse.empty() ? std::string() : "; COLLAPSE: " + r.collapse)
               << (r.failure.empty() ? std::string() : "; FAILURE: " + r.failure) << "\n";
@@ -246,7 +279,12 @@ FlowSolver<D> heave(double a0, const std::string& schemes, double c0 = 40, doubl
 // Uref of the shifting law: the tank's peak velocity a0/omega, as the heave tests' Uref 4 at 6 g.
 std::string aleSchemes(double Uref)
 {
-    return presetText("deltaALESPH", "particleShifting { Uref " + std::to_string(Uref) + "; }");
+    // For measurements (doc/robustness.md): SLOSHSPH_STIFF_SHIFTING, entries added to particleShifting
+    // (e.g. "maxShift 2;"); SLOSHSPH_STIFF_SCHEMES, sphSchemes entries added (e.g. "walls { repulsion off; }").
+    const char* shifting = std::getenv("SLOSHSPH_STIFF_SHIFTING");
+    const char* schemes = std::getenv("SLOSHSPH_STIFF_SCHEMES");
+    return presetText("deltaALESPH", "particleShifting { Uref " + std::to_string(Uref) + "; " + (shifting ? shifting : "") + " } "
+                                         + (schemes ? schemes : ""));
 }
 
 TEST(StiffCase, Heave10g)
