@@ -1012,22 +1012,31 @@ const char* FlowSolver<D>::limitName(TimeStepLimit l)
 }
 
 template<int D>
-double FlowSolver<D>::stableDeltaT(const StageInfo& info, TimeStepLimit* binding) const
+typename FlowSolver<D>::TimeStepLimits FlowSolver<D>::timeStepLimits(const StageInfo& info) const
 {
     const auto& c = settings_.timeStep;
-    double dt = c.maxCFL * h_ / settings_.transport.c0;
-    TimeStepLimit holds = TimeStepLimit::acoustic;
-    auto limit = [&](double bound, TimeStepLimit which) {
-        if (bound < dt) { dt = bound; holds = which; }
-    };
+    TimeStepLimits L;
+    L.fill(HUGE_VAL);
+    L[int(TimeStepLimit::acoustic)] = c.maxCFL * h_ / settings_.transport.c0;
     const double nu = settings_.schemes.viscosity.nuEff + info.maxNuT;
-    if (nu > 0) limit(c.maxViscousNumber * h_ * h_ / nu, TimeStepLimit::viscous);
-    if (info.maxNuDelta > 0) limit(c.maxDiffusionNumber * h_ * h_ / info.maxNuDelta, TimeStepLimit::diffusion);
-    if (info.maxAcceleration > 0) limit(c.maxForceNumber * std::sqrt(h_ / info.maxAcceleration), TimeStepLimit::force);
+    if (nu > 0) L[int(TimeStepLimit::viscous)] = c.maxViscousNumber * h_ * h_ / nu;
+    if (info.maxNuDelta > 0) L[int(TimeStepLimit::diffusion)] = c.maxDiffusionNumber * h_ * h_ / info.maxNuDelta;
+    if (info.maxAcceleration > 0) L[int(TimeStepLimit::force)] = c.maxForceNumber * std::sqrt(h_ / info.maxAcceleration);
     if (info.maxWallApproach > 0)
-        limit(c.maxWallApproachNumber * wallRepulsionRange * settings_.tank.dx / info.maxWallApproach, TimeStepLimit::wallApproach);
-    if (binding) *binding = holds;
-    return dt;
+        L[int(TimeStepLimit::wallApproach)] = c.maxWallApproachNumber * wallRepulsionRange * settings_.tank.dx / info.maxWallApproach;
+    return L;
+}
+
+template<int D>
+double FlowSolver<D>::stableDeltaT(const StageInfo& info, TimeStepLimit* binding) const
+{
+    // The first limit in TimeStepLimit's order wins a tie.
+    const TimeStepLimits L = timeStepLimits(info);
+    int holds = 0;
+    for (int k = 1; k < timeStepLimitCount; ++k)
+        if (L[k] < L[holds]) holds = k;
+    if (binding) *binding = TimeStepLimit(holds);
+    return L[holds];
 }
 
 template<int D>
@@ -1136,6 +1145,14 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
     const std::size_t N = size();
     StageInfo info[4];
     evaluate(state_, t, k_[0], info[0]);
+    // A limit within a millionth of dtMax takes dtMax itself, so write and end times are hit exactly
+    // instead of leaving a sliver of a step.
+    const double stable = stableDeltaT(info[0], &lastBindingLimit_);
+    lastStableDeltaT_ = stable;
+    const double dt = stable * (1 + 1e-6) >= dtMax ? dtMax : stable;
+    lastLimits_ = timeStepLimits(info[0]);
+    lastStepStart_ = t;
+    lastDeltaT_ = dt;
     if (atStepStart) atStepStart();
     // Stages 2 to 4 leave lastPowers() and the recorded wall forces at the step's start.
     struct InsideStep
@@ -1144,11 +1161,6 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
         explicit InsideStep(bool& f) : flag(f) { flag = true; }
         ~InsideStep() { flag = false; }
     } insideStep(insideStep_);
-    // A limit within a millionth of dtMax takes dtMax itself, so write and end times are hit exactly
-    // instead of leaving a sliver of a step.
-    const double stable = stableDeltaT(info[0], &lastBindingLimit_);
-    lastStableDeltaT_ = stable;
-    const double dt = stable * (1 + 1e-6) >= dtMax ? dtMax : stable;
 
     auto combine = [&](const Derivative& k, double a) {
         PhaseClock clock{phaseTimes_};

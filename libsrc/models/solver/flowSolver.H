@@ -24,6 +24,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -134,8 +135,13 @@ public:
     // The time-step limit from a stage's information: the smallest of the acoustic, viscous, density
     // diffusion, body-force and wall-approach limits; `binding`, when given, names the one that holds.
     enum class TimeStepLimit { acoustic, viscous, diffusion, force, wallApproach };
+    static constexpr int timeStepLimitCount = 5;
     static const char* limitName(TimeStepLimit l);
     double stableDeltaT(const StageInfo& info, TimeStepLimit* binding = nullptr) const;
+    // Each limit's value, in TimeStepLimit's order; HUGE_VAL where it does not apply (no viscosity, no
+    // density diffusion, no acceleration, no particle near a repulsive wall).
+    using TimeStepLimits = std::array<double, timeStepLimitCount>;
+    TimeStepLimits timeStepLimits(const StageInfo& info) const;
 
     // One RK4 step from time t, with dt = min(stable limit, dtMax) (dtMax when the limit exceeds it by
     // less than a millionth); returns the dt taken. Throws
@@ -173,6 +179,11 @@ public:
     double lastStableDeltaT() const { return lastStableDeltaT_; }
     // Which limit set it (the log says so: a step held far below the acoustic one has a reason).
     TimeStepLimit lastBindingLimit() const { return lastBindingLimit_; }
+    // The last step's limits, start time and dt taken: set before step()'s atStepStart is called, so a
+    // function object sampling at a step's start sees the step it starts (the `timeStep` object).
+    const TimeStepLimits& lastTimeStepLimits() const { return lastLimits_; }
+    double lastStepStartTime() const { return lastStepStart_; }  // NaN before the first step
+    double lastDeltaT() const { return lastDeltaT_; }
 
     // The case's run-time terms (runtimePairTerm.H), in sphSchemes' order.
     const std::vector<std::shared_ptr<RuntimePairTerm<D>>>& runtimeTerms() const { return runtimeTerms_; }
@@ -257,6 +268,8 @@ private:
     ChannelArray lastPowers_{};
     double lastStableDeltaT_ = 0;
     TimeStepLimit lastBindingLimit_ = TimeStepLimit::acoustic;
+    TimeStepLimits lastLimits_{};
+    double lastStepStart_ = std::nan(""), lastDeltaT_ = 0;
     bool recordWallForces_ = false;
     bool insideStep_ = false;  // stages 2 to 4 of a step record no wall forces
     PhaseTimes phaseTimes_;

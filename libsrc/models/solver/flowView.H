@@ -11,10 +11,22 @@
 #include "kernel.H"
 #include "particleSet.H"
 
+#include <array>
 #include <cstddef>
 
 namespace sph
 {
+
+// A step's time-step limits (FlowSolver::timeStepLimits, in FlowSolver::TimeStepLimit's order): the dt
+// taken from startTime, the stable limit (the smallest of `limits`, before clipping to write or end
+// times) and each limit, HUGE_VAL where one does not apply; `binding` indexes the one that holds.
+struct TimeStepRecord
+{
+    static constexpr int count = 5;
+    double startTime = 0, deltaT = 0, stable = 0;
+    std::array<double, count> limits{};
+    int binding = 0;
+};
 
 // The force the fluid exerts on a wall through one particle's ghost pairs.
 struct WallForce
@@ -53,6 +65,11 @@ public:
     // Per-particle wall forces (side in TankSide order): false where they were not recorded.
     virtual bool hasWallForces() const = 0;
     virtual WallForce wallForce(std::size_t i, int side) const = 0;
+
+    // The step being taken from this time (or, after the last step, the last one): false where no step
+    // is known (stored time folders, a solver that has not stepped).
+    virtual bool hasTimeStep() const { return false; }
+    virtual TimeStepRecord timeStep() const { return {}; }
 };
 
 } // namespace sph

@@ -49,6 +49,20 @@ public:
         return WallForce{to3(solver_.wallPressureForce(i, side)), to3(solver_.wallViscousForce(i, side))};
     }
 
+    bool hasTimeStep() const override { return !std::isnan(solver_.lastStepStartTime()); }
+    TimeStepRecord timeStep() const override
+    {
+        using Solver = FlowSolver<D>;
+        static_assert(Solver::timeStepLimitCount == TimeStepRecord::count, "one column per limit");
+        TimeStepRecord r;
+        r.startTime = solver_.lastStepStartTime();
+        r.deltaT = solver_.lastDeltaT();
+        r.stable = solver_.lastStableDeltaT();
+        r.limits = solver_.lastTimeStepLimits();
+        r.binding = int(solver_.lastBindingLimit());
+        return r;
+    }
+
 private:
     const FlowSolver<D>& solver_;
     Kernel kernel_;

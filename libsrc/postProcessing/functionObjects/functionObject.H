@@ -6,7 +6,7 @@
 //   {
 //       wallProbes
 //       {
-//           type            probes;        // energy | probes | forces | surfaceElevation
+//           type            probes;        // energy | probes | forces | surfaceElevation | timeStep
 //           writeControl    timeStep;      // timeStep | runTime | writeTime | onEnd
 //           writeInterval   1;             // steps (timeStep) or seconds (runTime)
 //           timeStart       0;             // optional: sample only within [timeStart, timeEnd]

@@ -4,6 +4,7 @@
 #include "forces.H"
 #include "probes.H"
 #include "surfaceElevation.H"
+#include "timeStepFunctionObject.H"
 
 namespace sph
 {
@@ -28,6 +29,7 @@ void registerBuiltInFunctionObjects()
         FunctionObject::addType("probes", constructor<Probes>());
         FunctionObject::addType("forces", constructor<Forces>());
         FunctionObject::addType("surfaceElevation", constructor<SurfaceElevation>());
+        FunctionObject::addType("timeStep", constructor<TimeStepFunctionObject>());
         return true;
     }();
     (void)registered;
