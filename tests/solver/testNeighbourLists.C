@@ -148,4 +148,45 @@ INSTANTIATE_TEST_SUITE_P(Cases, NeighbourLists,
                          ::testing::Values(collapse(), swayingTank(), periodicChannel(), wallParticles()),
                          [](const ::testing::TestParamInfo<ListCase>& info) { return info.param.name; });
 
+// The build's cells (FlowSolver::buildCellsPerRadius, a fraction of the radius, each row cut to the
+// sphere) must find every pair within the support: the stage lists against a search over all pairs,
+// on a jittered lattice (distances of every value near the support, particles on every side of a cell
+// face) with the walls' ghosts, in 2D and 3D, with and without a skin. A row or a cell cut too short
+// loses pairs near the support and the counts differ.
+template<int D>
+void checkPairsAgainstAllPairs(double skinByH)
+{
+    const double H = 0.1;
+    const vector hi(0.16, 0.16, D == 3 ? 0.08 : 0.0);
+    const Tank tank = boxTank(D, dx, vector::Zero(), hi, BoundaryType::wall);
+    const vector g(0, -9.81, 0);
+    FlowSolver<D> solver(makeSettings(tank, presetText("deltaSPH"), rho0, nu, c0, g),
+                         latticeFluid(tank, vector::Zero(), vector(hi[0], H, hi[2]), rho0, c0, g));
+    const double h = solver.settings().schemes.h, support = 2 * h;
+    solver.setNeighbourSkin(skinByH * h);
+    for (std::size_t i = 0; i < solver.size(); ++i)
+        for (int a = 0; a < D; ++a)  // a fixed jitter of up to 0.3 dx, inside the tank
+            solver.state().x[i][a] += 0.3 * dx * std::sin(12.9898 * i + 78.233 * a);
+    typename FlowSolver<D>::Derivative out;
+    typename FlowSolver<D>::StageInfo info;
+    solver.evaluate(solver.state(), 0, out, info);
+    const auto& xs = solver.sourcePositions();
+    const auto& active = solver.sourceActive();
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < solver.size(); ++i)
+        for (std::size_t k = 0; k < xs.size(); ++k)
+            if (k != i && active[k] && (xs[k] - xs[i]).squaredNorm() < support * support) ++pairs;
+    ASSERT_GT(xs.size(), solver.size()) << "the walls' ghosts take part";
+    EXPECT_EQ(solver.neighbourPairs(), pairs) << D << "D, skin " << skinByH << " h";
+}
+
+TEST(NeighbourLists, StagePairsAreEveryPairWithinTheSupport)
+{
+    for (double skin : {0.0, 0.5})
+    {
+        checkPairsAgainstAllPairs<2>(skin);
+        checkPairsAgainstAllPairs<3>(skin);
+    }
+}
+
 } // namespace

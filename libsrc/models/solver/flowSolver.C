@@ -391,15 +391,17 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
 }
 
 // ---------------------------------------------------------------------------------------------------
-// The lists of every pair within support + skin, from a cell-linked list with cells that wide, each
-// target's list sorted by source index: a stage's pairs are then visited in source order, whichever
-// build they come from.
+// The lists of every pair within support + skin, from a cell-linked list with cells of a
+// buildCellsPerRadius-th of that radius, each target's list sorted by source index: a stage's pairs are
+// then visited in source order, whichever build they come from (and whatever the cells).
 template<int D>
 void FlowSolver<D>::buildNeighbourLists(double t)
 {
     const std::size_t N = size();
     const std::size_t S = xs_.size();
-    const double cell = support_ + skin_, cell2 = cell * cell;
+    const double radius = support_ + skin_, radius2 = radius * radius;
+    const long reach = buildCellsPerRadius;
+    const double cell = radius / static_cast<double>(reach);
     // A grid over the sources' bounding box.
     Vec lo = Vec::Constant(HUGE_VAL), hi = Vec::Constant(-HUGE_VAL);
     for (std::size_t k = 0; k < S; ++k)
@@ -410,18 +412,20 @@ void FlowSolver<D>::buildNeighbourLists(double t)
     std::array<long, 3> n{1, 1, 1};
     for (int a = 0; a < D; ++a) n[a] = std::max<long>(1, static_cast<long>((hi[a] - lo[a]) / cell) + 1);
     const long nCells = n[0] * n[1] * n[2];
-    if (nCells > 64 * static_cast<long>(S) + 1024)
+    long cellsPerRadiusCell = 1;  // the bound on the grid below was set for cells of one radius
+    for (int a = 0; a < D; ++a) cellsPerRadiusCell *= reach;
+    if (nCells > (64 * static_cast<long>(S) + 1024) * cellsPerRadiusCell)
     {
         std::ostringstream os;
         os << "particles spread over " << (hi - lo).transpose() << ": far outside the tank";
         throw FlowFailure(os.str());
     }
-    auto cellCoord = [&](const Vec& x, int a) {
-        return std::min<long>(n[a] - 1, std::max<long>(0, static_cast<long>((x[a] - lo[a]) / cell)));
+    auto cellCoord = [&](double x, int a) {
+        return std::min<long>(n[a] - 1, std::max<long>(0, static_cast<long>((x - lo[a]) / cell)));
     };
     auto cellIndex = [&](const Vec& x) {
         long c = 0;
-        for (int a = D - 1; a >= 0; --a) c = c * n[a] + cellCoord(x, a);
+        for (int a = D - 1; a >= 0; --a) c = c * n[a] + cellCoord(x[a], a);
         return c;
     };
     // Counting sort of the sources by cell.
@@ -439,24 +443,40 @@ void FlowSolver<D>::buildNeighbourLists(double t)
         for (std::size_t k = 0; k < S; ++k) cellSources_[fill[cellOf[k]]++] = static_cast<int>(k);
     }
 
+    // The rows of cells (along x) within `reach` cells in y and z, each cut to the x-range the sphere of
+    // the radius spans at the row's nearest y and z: a row or cells wholly beyond the radius are not
+    // scanned. Every cut keeps a margin of 1e-7 cell against round-off in the cell coordinates, so no
+    // pair within the radius is lost; the distance test then decides.
+    const double margin = 1e-7 * cell;
+    auto gap = [&](double x, long c, int a) {  // the distance from x to cell c's slab along axis a
+        const double cLo = lo[a] + static_cast<double>(c) * cell, cHi = cLo + cell;
+        return std::max(0.0, std::max(cLo - x, x - cHi) - margin);
+    };
     auto forNeighbours = [&](std::size_t i, auto&& visit) {
         const Vec& xi = xs_[i];
         std::array<long, 3> c{0, 0, 0};
-        for (int a = 0; a < D; ++a) c[a] = cellCoord(xi, a);
-        const long zLo = D == 3 ? std::max<long>(0, c[2] - 1) : 0, zHi = D == 3 ? std::min<long>(n[2] - 1, c[2] + 1) : 0;
+        for (int a = 0; a < D; ++a) c[a] = cellCoord(xi[a], a);
+        const long zLo = D == 3 ? std::max<long>(0, c[2] - reach) : 0, zHi = D == 3 ? std::min<long>(n[2] - 1, c[2] + reach) : 0;
         for (long cz = zLo; cz <= zHi; ++cz)
-            for (long cy = std::max<long>(0, c[1] - 1); cy <= std::min<long>(n[1] - 1, c[1] + 1); ++cy)
+        {
+            const double dz = D == 3 ? gap(xi[D - 1], cz, D - 1) : 0.0;
+            for (long cy = std::max<long>(0, c[1] - reach); cy <= std::min<long>(n[1] - 1, c[1] + reach); ++cy)
             {
+                const double dy = gap(xi[1], cy, 1);
+                const double rest2 = radius2 - dy * dy - dz * dz;
+                if (rest2 <= 0) continue;
+                const double ext = std::sqrt(rest2) + margin;
                 const long row = (cz * n[1] + cy) * n[0];
-                const long x0 = std::max<long>(0, c[0] - 1), x1 = std::min<long>(n[0] - 1, c[0] + 1);
+                const long x0 = cellCoord(xi[0] - ext, 0), x1 = cellCoord(xi[0] + ext, 0);
                 // Cells x0..x1 of one row are contiguous in the sorted order.
                 for (int q = cellStart_[row + x0]; q < cellStart_[row + x1 + 1]; ++q)
                 {
                     const int k = cellSources_[q];
                     if (static_cast<std::size_t>(k) == i) continue;
-                    if ((xs_[k] - xi).squaredNorm() < cell2) visit(k);
+                    if ((xs_[k] - xi).squaredNorm() < radius2) visit(k);
                 }
             }
+        }
     };
     // Count, prefix sum, fill and sort: `accept` picks the sources a target gathers from.
     auto build = [&](std::size_t first, std::size_t count, auto&& accept, std::vector<std::size_t>& start,

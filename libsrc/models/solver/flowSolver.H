@@ -321,6 +321,10 @@ private:
     std::vector<std::size_t> wallNbrEnd_;
     std::vector<int> wallVerletIndex_;
     std::vector<int> cellStart_, cellSources_;
+    // The neighbour build's cells per radius (support + skin): 1 scans 3^D cells of the radius for the
+    // sphere, 27 r^3 for 4.19 r^3 in 3D; 2, with the rows cut to the sphere, scans about half of that
+    // (tests/benchmarks/README.md: the build's instructions).
+    static constexpr int buildCellsPerRadius = 2;
     // Renormalisation-pass results.
     std::vector<double> lambda_, nuT_, nuD_;
     std::vector<Vec> gradRho_, normal_, du_;
