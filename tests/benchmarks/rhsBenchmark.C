@@ -12,7 +12,10 @@
 //   RHS3D/<preset>/N:<n>/omp:<t>     the 3D heaving box (below), N = 1e4, 1e5 and 1e6, the
 //                                    lists built at every evaluation (skin 0) and kept (the default skin;
 //                                    /lists:kept: a stage between rebuilds)
-//   Memory3D/<preset>/N:<n>          resident memory per particle in 3D, N = 1e5 and 1e6
+//   Memory3D/<preset>/N:<n>          resident memory per particle in 3D, N = 1e5 and 1e6 (with --large also
+//                                    N = 1e7 with neighbourSkin 0, deltaSPH and deltaALESPH: about 19 GB)
+//   Order/<preset>/<2D|3D>/N:<n>/omp:<t>/<order>   deltaSPH and deltaALESPH, lists kept, the fluid arrays
+//                                    in lattice, morton or shuffled order (hydrostaticTank below)
 //
 // The case: a water box nx x ny = N particles (nx/ny close to 1.6) in a 1 m wide tank walled on every
 // side (mirror ghosts), dx = 1/nx, hydrostatic at rest; g = (0, -9.81, 0), rho0 1000, c0 20, nu 1e-6.
@@ -31,6 +34,7 @@
 //                      (the particle set it is built from exists before); peak B/particle uses VmHWM (the
 //                      peak is reset through /proc/self/clear_refs before construction where the kernel
 //                      allows it, else -1); step ... B/particle: the same after one RK4 step more
+#include "mortonOrder.H"
 #include "solverTestCases.H"
 
 #include <benchmark/benchmark.h>
@@ -48,6 +52,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <numeric>
+#include <random>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -136,8 +142,11 @@ struct TankCase
     ParticleSet fluid;
 };
 
-// dim 2: the 2D tank at rest; dim 3: the 3D box in heave.
-TankCase hydrostaticTank(const std::string& preset, const std::string& overrides, long N, int dim = 2)
+// dim 2: the 2D tank at rest; dim 3: the 3D box in heave. order: the fluid arrays' order, "lattice"
+// (the generator's, row by row), "morton" (along a Z curve over cells of dx, mortonOrder.H) or
+// "shuffled" (a fixed random permutation: the far end of a long run that mixed its particles).
+TankCase hydrostaticTank(const std::string& preset, const std::string& overrides, long N, int dim = 2,
+                         const std::string& order = "lattice")
 {
     long nx, ny, nz = 0;
     if (dim == 2) std::tie(nx, ny) = lattice(N);
@@ -159,6 +168,16 @@ TankCase hydrostaticTank(const std::string& preset, const std::string& overrides
         throw std::runtime_error("lattice gave " + std::to_string(c.fluid.size()) + " particles, expected "
                                  + std::to_string(N));
     }
+    if (order == "morton") c.fluid = permuted(c.fluid, mortonOrder(c.fluid.positions(), dx, dim));
+    else if (order == "shuffled")
+    {
+        std::vector<std::size_t> p(c.fluid.size());
+        std::iota(p.begin(), p.end(), std::size_t(0));
+        std::mt19937_64 random(11);
+        std::shuffle(p.begin(), p.end(), random);
+        c.fluid = permuted(c.fluid, p);
+    }
+    else if (order != "lattice") throw std::invalid_argument("unknown particle order " + order);
     return c;
 }
 
@@ -217,9 +236,10 @@ void clearCaches()
 // before the skin; true: the default skin, so the timed evaluations of the unchanged state only filter
 // the lists of the first (what a stage costs between two builds).
 template <int D>
-Cached<D>& cachedSolver(const std::string& preset, const std::string& overrides, long N, bool keepLists)
+Cached<D>& cachedSolver(const std::string& preset, const std::string& overrides, long N, bool keepLists,
+                        const std::string& order = "lattice")
 {
-    const std::string key = preset + "|" + overrides + "|" + std::to_string(N) + (keepLists ? "|kept" : "");
+    const std::string key = preset + "|" + overrides + "|" + std::to_string(N) + (keepLists ? "|kept" : "") + "|" + order;
     const auto found = cache<D>.find(key);
     if (found != cache<D>.end()) return *found->second;
     long held = 0;
@@ -227,7 +247,7 @@ Cached<D>& cachedSolver(const std::string& preset, const std::string& overrides,
     if (held + N > cacheParticles<D> || !cache<5 - D>.empty()) clearCaches();
     auto c = std::make_unique<Cached<D>>();
     {
-        const TankCase tc = hydrostaticTank(preset, overrides, N, D);
+        const TankCase tc = hydrostaticTank(preset, overrides, N, D, order);
         c->solver = std::make_unique<FlowSolver<D>>(tc.settings, tc.fluid);
     }
     if (!keepLists) c->solver->setNeighbourSkin(0);
@@ -249,13 +269,13 @@ void setCounters(benchmark::State& state, long N, std::size_t pairs)
 
 template <int D = 2>
 void rhsBenchmark(benchmark::State& state, const std::string& preset, const std::string& overrides, long N,
-                  int threads, bool keepLists = false)
+                  int threads, bool keepLists = false, const std::string& order = "lattice")
 {
     omp_set_num_threads(threads);
     Cached<D>* c = nullptr;
     try
     {
-        c = &cachedSolver<D>(preset, overrides, N, keepLists);
+        c = &cachedSolver<D>(preset, overrides, N, keepLists, order);
     }
     catch (const std::exception& e)
     {
@@ -374,7 +394,8 @@ void memoryBenchmark(benchmark::State& state, const std::string& preset, long N,
 
 std::string nLabel(long N) { return "N:" + std::to_string(N); }
 
-void registerAll()
+// large: also the 1e7-particle 3D memory case (about 19 GB with neighbourSkin 0).
+void registerAll(bool large)
 {
     // Memory first, while the heap is fresh.
     for (const auto& p : presets)
@@ -450,6 +471,13 @@ void registerAll()
                     ->Iterations(1)
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
+    if (large)
+        for (const std::string p : {"deltaSPH", "deltaALESPH"})
+            benchmark::RegisterBenchmark(("Memory3D/" + p + "/" + nLabel(10000000) + "/skin:0").c_str(),
+                                         [p](benchmark::State& s) { memoryBenchmark<3>(s, p, 10000000, "neighbourSkin 0;"); })
+                ->Iterations(1)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
     for (const auto& p : presets)
         for (long N : {10000L, 100000L, 1000000L})
             for (bool kept : {false, true})
@@ -462,13 +490,39 @@ void registerAll()
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
                 }
+    // The particles' order in memory (lever 2), kept lists (a stage between builds), 2D and 3D.
+    for (const std::string p : {"deltaSPH", "deltaALESPH"})
+        for (int dim : {2, 3})
+            for (long N : {10000L, 100000L, 1000000L})
+                for (int t : {1, 2})
+                    for (const std::string order : {"lattice", "morton", "shuffled"})
+                    {
+                        const std::string name = "Order/" + p + "/" + std::to_string(dim) + "D/" + nLabel(N) + "/omp:"
+                                                 + std::to_string(t) + "/" + order;
+                        benchmark::RegisterBenchmark(name.c_str(), [p, N, t, dim, order](benchmark::State& s) {
+                            if (dim == 2) rhsBenchmark<2>(s, p, "", N, t, true, order);
+                            else rhsBenchmark<3>(s, p, "", N, t, true, order);
+                        })
+                            ->Unit(benchmark::kMillisecond)
+                            ->UseRealTime();
+                    }
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    registerAll();
+    // --large (ours, taken out before Google Benchmark reads the rest): the 1e7-particle case.
+    bool large = false;
+    for (int a = 1; a < argc; ++a)
+        if (std::string(argv[a]) == "--large")
+        {
+            large = true;
+            for (int b = a; b + 1 < argc; ++b) argv[b] = argv[b + 1];
+            --argc;
+            break;
+        }
+    registerAll(large);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
