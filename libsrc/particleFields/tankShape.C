@@ -72,6 +72,42 @@ double sectionWallDistance(const Tank& tank, const vector& x)
     return inside <= 0 ? inside : outside;
 }
 
+vector sectionWallNormal(const Tank& tank, const vector& x)
+{
+    if (tank.shape.type == TankShape::Type::circle)
+    {
+        const double rx = x[0] - tank.shape.centre[0], ry = x[1] - tank.shape.centre[1], r = std::hypot(rx, ry);
+        return r > 0 ? vector(rx / r, ry / r, 0) : vector(0, -1, 0);  // the centre: any direction is nearest
+    }
+    // As sectionWallDistance: inside, the normal of the edge whose line is nearest; outside, from the
+    // nearest point of the nearest edge segment (a vertex's region included) towards x.
+    const auto v = sectionPolygon(tank);
+    double inside = -HUGE_VAL, outside = HUGE_VAL;
+    vector insideNormal(0, -1, 0), outsideNormal(0, -1, 0);
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+        const auto& a = v[i];
+        const auto& b = v[(i + 1) % v.size()];
+        const double ex = b[0] - a[0], ey = b[1] - a[1], length = std::hypot(ex, ey);
+        if (!(length > 0)) continue;
+        const double px = x[0] - a[0], py = x[1] - a[1];
+        const double lineDistance = (px * ey - py * ex) / length;
+        if (lineDistance > inside)
+        {
+            inside = lineDistance;
+            insideNormal = vector(ey / length, -ex / length, 0);
+        }
+        const double s = std::clamp((px * ex + py * ey) / (length * length), 0.0, 1.0);
+        const double dx = px - s * ex, dy = py - s * ey, d = std::hypot(dx, dy);
+        if (d < outside)
+        {
+            outside = d;
+            outsideNormal = d > 0 ? vector(dx / d, dy / d, 0) : vector(ey / length, -ex / length, 0);
+        }
+    }
+    return inside <= 0 ? insideNormal : outsideNormal;
+}
+
 double tankWallDistance(const Tank& tank, const vector& x)
 {
     const double section = sectionWallDistance(tank, x);

@@ -45,6 +45,11 @@ std::string tankShapeName(const Tank& tank);
 // chamfered box's octagon and the circle; for a box, to its four x-y sides). z is ignored.
 double sectionWallDistance(const Tank& tank, const vector& x);
 
+// The outward unit normal of the section's wall nearest x, in the x-y plane (z component 0): the
+// gradient of sectionWallDistance, so that x - d n with d = sectionWallDistance(x) is the wall's point
+// nearest x, and x - 2 d n the mirror image of x through the wall (FlowSolver's wall guard).
+vector sectionWallNormal(const Tank& tank, const vector& x);
+
 // The signed distance from x to the tank's wall, negative inside: the section's, and in 3D the end
 // walls' too where zMin, zMax are walls (periodic ends have none).
 double tankWallDistance(const Tank& tank, const vector& x);

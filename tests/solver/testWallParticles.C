@@ -5,13 +5,20 @@
 #include "solverTestCases.H"
 
 #include "blockParticles.H"
+#include "functionObjectList.H"
+#include "solverFlowView.H"
+#include "tankShape.H"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
+#include <unistd.h>
 
 namespace
 {
@@ -102,6 +109,26 @@ void expectStillTank(const std::string& dict, double c0, double boundScale)
 // The half-full circular tank of radius 0.1 m at dx = R/20.
 const std::string circularTank = "dimension 2;\ndx 0.005;\ntank { shape circle; centre (0 0.1 0); radius 0.1; }\n"
                                  "regions { water { type box; min (-0.1 0 0); max (0.1 0.1 0); } }\nwallParticles { }\n";
+// The chamfered box of StillChamferedTank, water 0.1 m deep.
+const std::string chamferedTank = "dimension 2;\ndx 0.005;\n"
+                                  "tank { shape chamferedBox; chamfer 0.02; min (0 0 0); max (0.2 0.15 0); "
+                                  "boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+                                  "regions { water { type box; min (0 0 0); max (0.2 0.1 0); } }\nwallParticles { }\n";
+const std::string boxTankDict = "dimension 2;\ndx 0.005;\n"
+                                "tank { min (0 0 0); max (0.2 0.15 0); boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
+                                "regions { water { type box; min (0 0 0); max (0.2 0.1 0); } }\nwallParticles { }\n";
+
+struct MadeTank
+{
+    BlockParticlesSpec spec;
+    BlockParticlesResult made;
+};
+MadeTank makeTank(const std::string& dict, double c0)
+{
+    MadeTank t{readBlockParticlesDict(Dictionary::parse(dict, "blockParticlesDict")), {}};
+    t.made = generateParticles(t.spec, TransportProperties{rho0, nu, c0}, vector(0, -g, 0));
+    return t;
+}
 
 TEST(WallParticles, StillBoxTank)
 {
@@ -185,14 +212,7 @@ TEST(WallParticles, DamBreakFrontAsWithMirrorGhosts)
 // dx = 0.005, deltaSPH) in a box with chamfered corners and in a half-full circle, for the 1 s,
 // c0 = 15 as there. The bounds and their reason as in StillBoxTank (the mirror ghosts' bounds of
 // testHydrostatic); the 1e-3 is met by neither wall model in the box at this resolution.
-TEST(WallParticles, StillChamferedTank)
-{
-    expectStillTank("dimension 2;\ndx 0.005;\n"
-                    "tank { shape chamferedBox; chamfer 0.02; min (0 0 0); max (0.2 0.15 0); "
-                    "boundary { xMin wall; xMax wall; yMin wall; yMax wall; } }\n"
-                    "regions { water { type box; min (0 0 0); max (0.2 0.1 0); } }\nwallParticles { }\n",
-                    15, 1);
-}
+TEST(WallParticles, StillChamferedTank) { expectStillTank(chamferedTank, 15, 1); }
 
 TEST(WallParticles, StillCircularTank) { expectStillTank(circularTank, 15, 1); }
 
@@ -243,6 +263,147 @@ TEST(WallParticles, ShapedTankNeedsFixedParticlesAndHoldsItsParticles)
     {
         EXPECT_NE(std::string(e.what()).find("left the tank through its circle wall"), std::string::npos) << e.what();
     }
+}
+
+// The hydrostatic start (blockParticles: p = rho0 g depth, V = dx^D) is an exact state of the wall layer:
+// the wall particles continue the fluid's linear pressure and density fields (the hydrostatic correction
+// with rho0) with the fluid's volume dx^D. Then the density diffusion vanishes everywhere (its psi_ij is
+// zero for a linear field with the renormalised gradients) and, more than 3 dx below the surface (where
+// the free surface's truncated kernel does not reach), the acceleration is what the linear state
+// equation leaves, g p/(rho c0^2) <= 0.43 % g at the bottom (c0 = 15, H = 0.1), plus the lattice's
+// truncation. Before: drho/dt 0.45 to 0.6 kg/m^3/s at the bottom row (Adami's rho_f in the correction)
+// and a downward 0.065 g there (the wall volume m_w/rho_w, short by p_w/(rho0 c0^2)).
+TEST(WallParticles, HydrostaticStartIsAStateOfTheWallLayer)
+{
+    for (const std::string* dict : {&boxTankDict, &chamferedTank, &circularTank})
+    {
+        const double c0 = 15, H = 0.1;
+        const MadeTank t = makeTank(*dict, c0);
+        FlowSolver<2> solver(makeSettings(t.spec.tank, presetText("deltaSPH", "walls { model fixedParticles; }"), rho0, nu, c0,
+                                          vector(0, -g, 0)),
+                             t.made.fluid);
+        solver.setWallParticles(t.made.walls);
+        FlowSolver<2>::Derivative k;
+        FlowSolver<2>::StageInfo info;
+        solver.evaluate(solver.state(), 0, k, info);
+        double maxDrho = 0, maxDeepAcc = 0;
+        for (std::size_t i = 0; i < solver.size(); ++i)
+        {
+            maxDrho = std::max(maxDrho, std::abs(k.drho[i]));
+            if (H - solver.state().x[i][1] > 3 * t.spec.tank.dx) maxDeepAcc = std::max(maxDeepAcc, k.du[i].norm());
+        }
+        std::cout << tankShapeName(t.spec.tank) << ": max |drho/dt| " << maxDrho << " kg/m^3/s, max |du/dt| below 3 dx "
+                  << maxDeepAcc / g << " g\n";
+        // Round-off: rho ~ 1000 kg/m^3 to 1e-16, times delta h c0 / dx^2 ~ 600 1/s, times some 50 pairs.
+        EXPECT_LT(maxDrho, 1e-8) << tankShapeName(t.spec.tank);
+        // Measured 0.0050 g (0.0043 g from the state equation); 0.065 g before.
+        EXPECT_LT(maxDeepAcc, 0.01 * g) << tankShapeName(t.spec.tank);
+    }
+}
+
+// The wall guard (FlowSolver::reflectAtWalls) of a shaped tank reflects through its own wall: a particle
+// half a spacing past the circle's wall below the centre, inside the bounding box (whose planes the guard
+// used before, where it did nothing to this particle), or past the chamfer of the chamfered box (inside
+// its bounding box too), is put back inside the shape, mirrored through the wall's nearest point.
+TEST(WallParticles, WallGuardReflectsThroughTheShapesWall)
+{
+    const double pi = std::acos(-1.0);
+    struct Case
+    {
+        const std::string* dict;
+        vector past;  // where the particle is put: half a spacing beyond the wall
+        vector mirror;  // its mirror image through the wall
+    };
+    const double dx = 0.005, R = 0.1, a = -0.25 * pi, c = 0.02;
+    const vector chamferNormal(-std::sqrt(0.5), -std::sqrt(0.5), 0);  // the lower-left chamfer's outward normal
+    const vector onChamfer(0.5 * c, 0.5 * c, 0);
+    const std::vector<Case> cases{
+        {&circularTank, vector((R + 0.5 * dx) * std::cos(a), 0.1 + (R + 0.5 * dx) * std::sin(a), 0),
+         vector((R - 0.5 * dx) * std::cos(a), 0.1 + (R - 0.5 * dx) * std::sin(a), 0)},
+        {&chamferedTank, vector(onChamfer + 0.5 * dx * chamferNormal), vector(onChamfer - 0.5 * dx * chamferNormal)}};
+    for (const Case& k : cases)
+    {
+        const MadeTank t = makeTank(*k.dict, 15);
+        ParticleSet fluid = t.made.fluid;
+        fluid.positions()[0] = k.past;
+        fluid.vectorField("U")[0] = vector::Zero();
+        ASSERT_NEAR(sectionWallDistance(t.spec.tank, k.past), 0.5 * dx, 1e-12);
+        FlowSolver<2> solver(makeSettings(t.spec.tank, presetText("deltaSPH", "walls { model fixedParticles; }"), rho0, nu, 15,
+                                          vector(0, -g, 0)),
+                             fluid);
+        solver.setWallParticles(t.made.walls);
+        solver.step(0, 1e-6);  // the particle moves by well under 1e-6 dx in the step
+        const FlowSolver<2>::Vec x = solver.state().x[0];
+        EXPECT_EQ(solver.diagnostics().wallReflections, 1) << tankShapeName(t.spec.tank);
+        EXPECT_LT(sectionWallDistance(t.spec.tank, vector(x[0], x[1], 0)), 0) << tankShapeName(t.spec.tank);
+        EXPECT_NEAR(x[0], k.mirror[0], 1e-6 * dx) << tankShapeName(t.spec.tank);
+        EXPECT_NEAR(x[1], k.mirror[1], 1e-6 * dx) << tankShapeName(t.spec.tank);
+    }
+}
+
+// `forces` on a shaped tank's wall (the patch `wall`, from the wall particles' pair forces): in the
+// still half-full circle the wall carries the water's weight. Averaged over 0.1 to 0.3 s (the start's
+// acoustic waves, period 2H/c0 = 13 ms, ride on it).
+TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
+{
+    const double c0 = 15, endTime = 0.3;
+    const MadeTank t = makeTank(circularTank, c0);
+    FlowSolver<2> solver(makeSettings(t.spec.tank, presetText("deltaSPH", "walls { model fixedParticles; }"), rho0, nu, c0,
+                                      vector(0, -g, 0)),
+                         t.made.fluid);
+    solver.setWallParticles(t.made.walls);
+    double weight = 0;
+    for (double m : solver.mass()) weight += m * g;
+    const std::filesystem::path dir = std::filesystem::current_path() / ("testWallParticles_forces_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    {
+        FunctionObjectList fos(Dictionary::parse("wall { type forces; patches (wall); }\n"
+                                                 "bottom { type forces; patches (wall); box ((-1 -1 -1) (1 0.05 1)); }\n",
+                                                 "<functions>"),
+                               FunctionObjectContext{dir, "0", 12});
+        solver.setRecordWallForces(true);
+        double time = 0;
+        long index = 0;
+        while (time < endTime - 1e-12)
+        {
+            time += solver.step(time, endTime - time, [&] { fos.execute(SolverFlowView<2>(solver, time, index), false, false); });
+            ++index;
+        }
+        fos.flush();
+    }
+    auto meanForce = [&](const std::string& name) {
+        std::ifstream is(dir / "postProcessing" / name / "0" / "force.dat");
+        std::string line;
+        std::vector<double> sum(10, 0.0);
+        long n = 0;
+        while (std::getline(is, line))
+        {
+            if (line.empty() || line[0] == '#') continue;
+            for (char& ch : line)
+                if (ch == '(' || ch == ')') ch = ' ';
+            std::istringstream ls(line);
+            std::vector<double> row(10);
+            for (double& v : row) ls >> v;
+            if (row[0] <= 0.1) continue;
+            for (std::size_t q = 0; q < 10; ++q) sum[q] += row[q];
+            ++n;
+        }
+        EXPECT_GT(n, 100) << name;
+        for (double& v : sum) v /= static_cast<double>(std::max(n, 1L));
+        return sum;
+    };
+    const auto wall = meanForce("wall"), bottom = meanForce("bottom");
+    std::cout << "wall force / weight: (" << wall[1] / weight << ", " << -wall[2] / weight << "), below y = 0.05: "
+              << -bottom[2] / weight << "\n";
+    // The bound for the box's floor (testFunctionObjects): the weight within 0.5 %, downward,
+    // and no net sideways push (the tank is symmetric).
+    EXPECT_NEAR(-wall[2] / weight, 1.0, 0.005);
+    EXPECT_NEAR(wall[1] / weight, 0.0, 1e-3);
+    // The part of the wall below y = 0.05 (half the depth) carries less than the whole, but most of it.
+    EXPECT_LT(-bottom[2], -wall[2]);
+    EXPECT_GT(-bottom[2], 0.5 * -wall[2]);
+    std::filesystem::remove_all(dir);
 }
 
 } // namespace

@@ -13,6 +13,7 @@
 #include "solverFlowView.H"
 #include "sphSchemes.H"
 #include "tankMotion.H"
+#include "tankShape.H"
 #include "timeFolders.H"
 #include "timeStepWatch.H"
 
@@ -212,7 +213,7 @@ public:
                               << solver_->lastStableDeltaT() << ")  particles " << solver_->size() << "  clock "
                               << std::setprecision(4) << elapsed << " s  left ~ "
                               << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
-                    if (solver_->lastBindingLimit() == FlowSolver<D>::TimeStepLimit::diffusion) logDiffusivityHotSpot();
+                    if (solver_->lastBindingLimit() == FlowSolver<D>::TimeStepLimit::diffusion) logDiffusivityHotSpot(t);
                 }
             }
             const auto endStart = std::chrono::steady_clock::now();
@@ -229,11 +230,12 @@ public:
         // The wall fix-up is a guard: a wall that leaks is a defect of the boundary, said once at the end.
         if (const long leaked = solver_->diagnostics().wallReflections; leaked > 0)
         {
-            // With fixed wall particles the guard reflects at the tank's box planes (for a shaped tank
-            // its bounding box), not at the wall the particles model: say which.
+            // The guard reflects at the tank's own wall: the box's planes, or a shaped tank's section.
             const bool ghosts = solver_->settings().schemes.walls.model == WallCondition::Model::mirrorGhosts;
             std::cerr << "--> sloshSPH Warning: particles passed through the "
-                      << (ghosts ? "mirror-ghost walls " : "tank's box planes (fixed wall particles) ") << leaked
+                      << (ghosts ? std::string("mirror-ghost walls ")
+                                 : "tank's " + tankShapeName(solver_->settings().tank) + " wall (fixed wall particles) ")
+                      << leaked
                       << " times and were put back by the wall fix-up (doc/robustness.md: the wall leak)" << std::endl;
         }
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -366,7 +368,7 @@ private:
     // free-surface class, lambda (the renormalisation matrix's smallest eigenvalue; below 0.2 the plain
     // gradient is used) and its distance to the nearest tank side, in h. The step collapse of issue 9
     // is read off these lines (doc/validation.md).
-    void logDiffusivityHotSpot() const
+    void logDiffusivityHotSpot(double t) const
     {
         const auto& nuD = solver_->densityDiffusivity();
         if (nuD.empty()) return;
@@ -374,7 +376,14 @@ private:
         const auto x = solver_->sourcePositions()[i];  // where the evaluation that computed nu^delta saw it
         const Tank& tank = solver_->settings().tank;
         double wall = std::numeric_limits<double>::infinity();
-        for (int a = 0; a < D; ++a) wall = std::min({wall, x[a] - tank.min[a], tank.max[a] - x[a]});
+        if (tank.shape.type != TankShape::Type::box)
+        {
+            // The shape's wall, in the tank's frame (the last evaluation was the step's last stage, at t).
+            const typename FlowSolver<D>::Vec local = x - solver_->wallOffset(t);
+            wall = -tankWallDistance(tank, vector(local[0], local[1], D == 3 ? local[D - 1] : 0.0));
+        }
+        else
+            for (int a = 0; a < D; ++a) wall = std::min({wall, x[a] - tank.min[a], tank.max[a] - x[a]});
         const auto& flags = solver_->surfaceFlags();
         const char* where = flags.empty() ? "no detection"
                             : flags[i] == SurfaceFlag::surface ? "free surface"

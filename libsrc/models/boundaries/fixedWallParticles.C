@@ -9,6 +9,23 @@ void FixedWallParticles<D>::planSources(const SourceStage<D>& stage, std::vector
     for (const Vec& w : positions_) x.push_back(w + stage.offset);
 }
 
+namespace
+{
+// The axes across whose wall planes of the box a wall particle lies (in the tank's frame): the sides
+// its force on the fluid is booked on (FlowSolver::recordWallPair, the `forces` patches). A shaped
+// tank's section has no sides, so there only the z ends count.
+template<int D>
+std::uint8_t wallAxes(const Tank& tank, const Eigen::Matrix<double, D, 1>& x)
+{
+    std::uint8_t axes = 0;
+    for (int a = tank.shape.type == TankShape::Type::box ? 0 : 2; a < D; ++a)
+        if ((x[a] < tank.min[a] && tank.side(a, false) == BoundaryType::wall) ||
+            (x[a] > tank.max[a] && tank.side(a, true) == BoundaryType::wall))
+            axes = static_cast<std::uint8_t>(axes | (1u << a));
+    return axes;
+}
+} // namespace
+
 // Where the tank is now; the continuity velocity is the wall's own (Adami et al. 2012). Pressure and
 // the viscous velocity are extrapolated from the fluid after the neighbour search.
 template<int D>
@@ -24,7 +41,7 @@ void FixedWallParticles<D>::fill(const SourceStage<D>& stage, SourceArrays<D>& s
         s.p[g] = 0;
         s.V[g] = volume_;
         s.parent[g] = -1;
-        s.reflect[g] = 0;
+        s.reflect[g] = wallAxes(stage.tank, positions_[w]);
         s.active[g] = 1;
         s.origin[g] = s.x[g];
     }

@@ -250,7 +250,6 @@ void FlowSolver<D>::setWallParticles(const ParticleSet& walls)
         }
     }
     wallVolume_ = std::pow(settings_.tank.dx, D);
-    wallMass_ = settings_.transport.rho0 * wallVolume_;
     listsBuilt_ = false;  // the sources change
 }
 
@@ -353,6 +352,13 @@ void FlowSolver<D>::fillSources(const State& s, double t)
 // corrected hydrostatically for the force per unit mass the walls feel (g - a_w), the velocity for the
 // viscous term 2 U_w - u~ (no slip) or u~ (free slip), with u~ the Shepard sum of the fluid's; density
 // from the state equation. A wall particle with no fluid in reach keeps p = 0, rho = rho0.
+// Two choices make the hydrostatic state the fluid starts in (blockParticles: p = rho0 g depth, V = dx^D)
+// an exact state of the wall layer, as it is of the mirror ghosts (doc/architecture.md, the still tank):
+// the correction carries rho0, not Adami's rho_f (with rho_f the wall's density is not the fluid's
+// linear field continued, and the density diffusion across the wall pairs is not zero: 0.45 kg/m^3/s
+// in the bottom row of the still box, none with rho0); and a wall particle's volume is its lattice
+// cell's, dx^D, as the fluid's is (with m_w/rho_w, m_w = rho0 dx^D, the wall's volume falls short by
+// p_w/(rho0 c0^2) and the bottom row starts with a downward acceleration of 0.065 g; 0.003 g with dx^D).
 template<int D>
 void FlowSolver<D>::extrapolateWallParticles(double t)
 {
@@ -365,7 +371,7 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
     for (std::size_t w = firstWall_; w < S; ++w)
     {
         double sumW = 0, sumP = 0;
-        Vec sumRhoR = Vec::Zero(), sumU = Vec::Zero();
+        Vec sumR = Vec::Zero(), sumU = Vec::Zero();
         for (std::size_t q = wallNbrStart_[w - firstWall_]; q < wallNbrEnd_[w - firstWall_]; ++q)
         {
             const std::size_t f = static_cast<std::size_t>(wallNbrIndex_[q]);
@@ -373,19 +379,19 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
             const double W = kernel_.W(r.norm());
             sumW += W;
             sumP += ps_[f] * W;
-            sumRhoR += rhos_[f] * W * r;
+            sumR += W * r;
             sumU += us_[f] * W;
         }
         double p = 0;
         Vec uTilde = Uw;
         if (sumW > 0)
         {
-            p = (sumP + fWall.dot(sumRhoR)) / sumW;
+            p = (sumP + rho0 * fWall.dot(sumR)) / sumW;
             uTilde = sumU / sumW;
         }
         ps_[w] = p;
         rhos_[w] = rho0 + p / (c0 * c0);
-        Vs_[w] = wallMass_ / rhos_[w];
+        Vs_[w] = wallVolume_;
         uvs_[w] = noSlip ? Vec(2 * Uw - uTilde) : uTilde;
     }
 }
@@ -766,7 +772,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     std::vector<ChunkSums> chunks(nChunks);
     for (auto& cs : chunks) cs.runtimeWallForce.assign(R, Vec::Zero());
     const bool record = recordWallForces_ && !insideStep_;
-    if (record) wallForce_.assign(N * 2 * D * 2, Vec::Zero());
+    if (record) wallForce_.assign(N * wallSlots * 2, Vec::Zero());
     const Tank& tank = settings_.tank;
     const Vec offset = wallOffset(t);
     const bool repel = settings_.schemes.walls.model == WallCondition::Model::mirrorGhosts && settings_.schemes.walls.repulsion;
@@ -849,7 +855,11 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
                     acc[a] += an;
                     P[int(Channel::wall)] += mi * target.u[a] * an;
                     cs.repulsionWallForce[a] += mi * an;
-                    if (record) wallForce_[wallSlot(i, 2 * a + upper, 0)][a] -= mi * an;
+                    if (record)
+                    {
+                        wallForce_[wallSlot(i, 2 * a + upper, 0)][a] -= mi * an;
+                        wallForce_[wallSlot(i, wholeWallSide, 0)][a] -= mi * an;
+                    }
                 });
             }
             acc += f;
@@ -912,11 +922,18 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
 // per mirrored axis, on the side the ghost lies beyond. A ghost mirrored through one wall gives that
 // wall the whole force; a corner ghost, mirrored through several, gives each wall the component along
 // its own normal and shares the components along no mirrored normal equally. The sum over the walls is
-// the ghosts' total force, whatever the split.
+// the ghosts' total force, whatever the split. A fixed wall particle is booked the same way on the box
+// sides it lies beyond (FixedWallParticles::fill sets those as its axes; a shaped tank's only its z
+// ends). Every pair's whole force is also booked on the whole wall (wholeWallSide).
 template<int D>
 void FlowSolver<D>::recordWallPair(std::size_t i, std::size_t j, const Vec& Fp, const Vec& Fv, const Tank& tank,
                                    const Vec& offset)
 {
+    for (int c = 0; c < D; ++c)
+    {
+        wallForce_[wallSlot(i, wholeWallSide, 0)][c] += Fp[c];
+        wallForce_[wallSlot(i, wholeWallSide, 1)][c] += Fv[c];
+    }
     int sides[D];
     int n = 0;
     for (int a = 0; a < D; ++a)
@@ -1046,8 +1063,8 @@ void FlowSolver<D>::checkState(const State& s, double t) const
         };
         if (!finite) throw FlowFailure("a NaN or Inf appeared: " + where());
         if (!(s.rho[i] > 0)) throw FlowFailure("a non-positive density appeared: " + where());
-        // A tank that is not a box: its x-y wall instead of the box's sides. Nothing reflects a particle
-        // there, so one a spacing past the wall (among the wall particles) has escaped.
+        // A tank that is not a box: its x-y wall instead of the box's sides. reflectAtWalls has put back
+        // every particle less than a spacing past it, so one still a spacing past it has escaped.
         const bool shaped = tank.shape.type != TankShape::Type::box;
         if (shaped)
         {
@@ -1076,7 +1093,8 @@ void FlowSolver<D>::checkState(const State& s, double t) const
 // A guard: the wall repulsion (boundaries/wallRepulsion.H) holds particles off the mirror-ghost walls, and no case
 // measured needs this (doc/robustness.md, "The wall leak"); sphFlow warns with the count when one did.
 // A particle past a wall is reflected back, as an elastic
-// bounce off the wall (position mirrored, velocity relative to the wall reversed). The energy this
+// bounce off the wall (position mirrored, velocity relative to the wall reversed): the box's planes, or
+// for a shaped tank its section's wall (mirrored through the nearest wall point, along the normal). The energy this
 // changes is booked, so the budget stays closed: the impulse's work on the moving wall, J . U_w, as
 // external work, and the rest (the kinetic energy relative to the wall is kept, the potential energy
 // changes by the position jump) in the wall channel. A particle more than a spacing past a wall in
@@ -1088,9 +1106,33 @@ ChannelArray FlowSolver<D>::reflectAtWalls(State& s, double t)
     const Tank& tank = settings_.tank;
     const Vec offset = wallOffset(t), Uw = wallVelocity(t);
     const Vec g = toDim<Vec>(settings_.gravity);
+    // A tank that is not a box: its x-y wall (the shape's signed distance and normal), then the z planes.
+    const bool shaped = tank.shape.type != TankShape::Type::box;
     for (std::size_t i = 0; i < size(); ++i)
     {
-        for (int a = 0; a < D; ++a)
+        auto book = [&](const Vec& x0, const Vec& u0) {
+            const double mi = m_[i];
+            const double dEK = 0.5 * mi * (s.u[i].squaredNorm() - u0.squaredNorm());
+            const double dEP = -mi * g.dot(s.x[i] - x0);
+            const double wallWork = (mi * (s.u[i] - u0)).dot(Uw);
+            work[int(Channel::external)] += wallWork;
+            work[int(Channel::wall)] += dEK + dEP - wallWork;
+            ++reflections_;
+        };
+        if (shaped)
+        {
+            const vector local = to3(Vec(s.x[i] - offset));
+            const double beyond = sectionWallDistance(tank, local);
+            if (beyond > 0 && beyond <= tank.dx)
+            {
+                const Vec n = toDim<Vec>(sectionWallNormal(tank, local));
+                const Vec x0 = s.x[i], u0 = s.u[i];
+                s.x[i] -= 2 * beyond * n;
+                s.u[i] -= 2 * (u0 - Uw).dot(n) * n;
+                book(x0, u0);
+            }
+        }
+        for (int a = shaped ? 2 : 0; a < D; ++a)
         {
             for (int upper = 0; upper < 2; ++upper)
             {
@@ -1101,13 +1143,7 @@ ChannelArray FlowSolver<D>::reflectAtWalls(State& s, double t)
                 const Vec x0 = s.x[i], u0 = s.u[i];
                 s.x[i][a] = 2 * w - s.x[i][a];
                 s.u[i][a] = 2 * Uw[a] - s.u[i][a];
-                const double mi = m_[i];
-                const double dEK = 0.5 * mi * (s.u[i].squaredNorm() - u0.squaredNorm());
-                const double dEP = -mi * g.dot(s.x[i] - x0);
-                const double wallWork = (mi * (s.u[i] - u0)).dot(Uw);
-                work[int(Channel::external)] += wallWork;
-                work[int(Channel::wall)] += dEK + dEP - wallWork;
-                ++reflections_;
+                book(x0, u0);
             }
         }
     }

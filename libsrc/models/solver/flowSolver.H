@@ -14,6 +14,7 @@
 
 #include "caseProperties.H"
 #include "energyChannels.H"
+#include "flowView.H"
 #include "kernel.H"
 #include "particleSet.H"
 #include "sourceProvider.H"
@@ -117,7 +118,7 @@ public:
     FlowSolver(const FlowSettings& settings, const ParticleSet& fluid);
 
     // The fixed wall particles (walls { model fixedParticles; }): positions in the tank's frame, each of
-    // mass rho0 dx^D. Throws std::invalid_argument when the schemes use mirror ghosts.
+    // volume dx^D (their lattice cell, as the fluid's). Throws std::invalid_argument when the schemes use mirror ghosts.
     void setWallParticles(const ParticleSet& walls);
     std::size_t wallParticleCount() const { return wallX_.size(); }
 
@@ -166,7 +167,8 @@ public:
     // turbulent or artificial viscous parts). Off by default: it costs memory of 4 D vectors per particle.
     void setRecordWallForces(bool on) { recordWallForces_ = on; }
     bool recordsWallForces() const { return recordWallForces_; }
-    // On side s (TankSide order) through particle i: pressure, viscous. Zero where nothing was recorded.
+    // On side s (TankSide order, or wholeWallSide for all of them: a shaped tank's wall) through particle
+    // i: pressure, viscous. Zero where nothing was recorded.
     Vec wallPressureForce(std::size_t i, int side) const { return wallForce_[wallSlot(i, side, 0)]; }
     Vec wallViscousForce(std::size_t i, int side) const { return wallForce_[wallSlot(i, side, 1)]; }
     // The stability limit of the last step (before clipping to write or end times).
@@ -274,8 +276,13 @@ private:
     };
     std::vector<std::shared_ptr<RuntimePairTerm<D>>> runtimeTerms_;  // sphSchemes' run-time terms
     std::vector<RuntimePairTerm<D>*> runtimeGradientTerms_;           // those with gradient-pass work
-    std::vector<Vec> wallForce_;  // [(i * 2D + side) * 2 + part], part 0 pressure, 1 viscous
-    static std::size_t wallSlot(std::size_t i, int side, int part) { return (i * 2 * D + static_cast<std::size_t>(side)) * 2 + part; }
+    // [(i * (2D + 1) + side) * 2 + part], part 0 pressure, 1 viscous; side 2D the whole wall
+    std::vector<Vec> wallForce_;
+    static constexpr int wallSlots = 2 * D + 1;
+    static std::size_t wallSlot(std::size_t i, int side, int part)
+    {
+        return (i * wallSlots + static_cast<std::size_t>(side == wholeWallSide ? 2 * D : side)) * 2 + part;
+    }
 
     // Per-evaluation work arrays, kept between calls to avoid reallocation.
     std::vector<double> p_, V_;
@@ -293,7 +300,7 @@ private:
     std::size_t nImagesEnd_ = 0;         // sources before this index are fluid or images
     std::size_t firstWall_ = 0;          // fixed wall particles from here to the end of the sources
     std::vector<Vec> wallX_;             // their positions in the tank's frame
-    double wallMass_ = 0, wallVolume_ = 0;
+    double wallVolume_ = 0;
     std::vector<std::size_t> wallNbrStart_;  // CSR: each wall particle's fluid (and image) neighbours
     std::vector<int> wallNbrIndex_;
     // Neighbour lists over the fluid targets: the build's (support + skin) in verletIndex_ from

@@ -23,6 +23,10 @@ struct WallForce
     vector viscous = vector::Zero();  // laminar, turbulent or artificial viscosity
 };
 
+// FlowView::wallForce's side for the whole wall: every wall pair's force, whichever side it is booked
+// on (the one patch of a tank whose wall is curved; for a box, the sum of its sides).
+inline constexpr int wholeWallSide = 6;
+
 class FlowView
 {
 public:
@@ -50,7 +54,7 @@ public:
     virtual const ChannelArray& works() const = 0;
     virtual const ChannelArray& powers() const = 0;
 
-    // Per-particle wall forces (side in TankSide order): false where they were not recorded.
+    // Per-particle wall forces (side in TankSide order, or wholeWallSide): false where they were not recorded.
     virtual bool hasWallForces() const = 0;
     virtual WallForce wallForce(std::size_t i, int side) const = 0;
 };
