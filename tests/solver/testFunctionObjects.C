@@ -103,6 +103,7 @@ void runStillTank(const StillTank& c, const fs::path& dir, double& weight)
     const std::string text = "still { type probes; fields (p U kernelSum); probeLocations " + points(c.probes) + "; }\n"
                              "floor { type forces; patches (yMin); }\n"
                              "walls { type forces; patches (xMin xMax); }\n"
+                             "wholeWall { type forces; patches (wall); }\n"
                              "gauges { type surfaceElevation; gaugeLocations " + points(c.gauges) + "; }\n";
     FunctionObjectList fos(Dictionary::parse(text, "<functions>"), FunctionObjectContext{dir, "0", 12});
     ASSERT_TRUE(fos.needsWallForces());
@@ -151,6 +152,9 @@ void checkStillTank(const StillTank& c, const std::string& name)
     // The side walls push on the water from both sides equally: their net force is nil.
     const auto walls = meanAfter(readRows(dir / "postProcessing/walls/0/force.dat"), 0.5 * c.endTime);
     EXPECT_NEAR(walls[1] / weight, 0.0, 1e-3);
+    // The patch `wall` books every ghost pair once: the sum of the sides (the lid carries nothing).
+    const auto whole = meanAfter(readRows(dir / "postProcessing/wholeWall/0/force.dat"), 0.5 * c.endTime);
+    for (std::size_t k = 1; k < 10; ++k) EXPECT_NEAR(whole[k], floor[k] + walls[k], 1e-9 * weight) << "column " << k;
 
     const auto heights = meanAfter(readRows(dir / "postProcessing/gauges/0/height"), 0.5 * c.endTime);
     for (std::size_t k = 0; k < c.gauges.size(); ++k)
