@@ -1,7 +1,9 @@
 // Fixed wall particles (walls { model fixedParticles; }, Adami, Hu & Adams 2012): a still box tank
 // stays still with the hydrostatic pressure, as with mirror ghosts, made by hand or by blockParticles;
-// the dam break front is that of the mirror ghosts. (A circular tank does not yet:
-// doc/architecture.md, "Boundary models", has the measurements.)
+// the dam break front is that of the mirror ghosts; shaped tanks (chamfered box, circle, cylinder) stay
+// still within the box's bounds, the wall guard reflects through their own wall and `forces` sees it.
+// The issue's 1e-3 sqrt(gH) after 1 s is met by no tank at H/dx = 20: doc/architecture.md, "The still
+// tank", has the measurements (surface gravity waves from the free surface's truncated kernel).
 #include "solverTestCases.H"
 
 #include "blockParticles.H"
@@ -143,8 +145,10 @@ TEST(WallParticles, StillBoxTank)
             if (x < 0 || x > W || y < 0) walls.positions().push_back(vector(x, y, 0));
     const StillResult r = runStill(tank, fluid, walls, c0, 0.0, H, 0.5);
     // The mirror ghosts' bounds for this tank (testHydrostatic: spurious velocities under 1 % of
-    // sqrt(gH), the bottom pressure within 1 %); measured 7e-3 and +0.4 %. The issue's 1e-3 is not met
-    // by either model at this resolution.
+    // sqrt(gH), the bottom pressure within 1 %); measured 6.9e-3 and +0.36 %. The issue's 1e-3 is not
+    // met by either model at this resolution: the speed is that of surface gravity waves the free
+    // surface's truncated kernel starts, the same with c0 = 30, 2.4 times smaller at dx/2
+    // (doc/architecture.md, "The still tank").
     EXPECT_LT(r.maxSpeed, 1e-2);
     EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
 }
@@ -212,6 +216,7 @@ TEST(WallParticles, DamBreakFrontAsWithMirrorGhosts)
 // dx = 0.005, deltaSPH) in a box with chamfered corners and in a half-full circle, for the issue's 1 s,
 // c0 = 15 as there. The bounds and their reason as in StillBoxTank (the mirror ghosts' bounds of
 // testHydrostatic); the issue's 1e-3 is met by neither wall model in the box at this resolution.
+// Measured 6.5e-3, +0.37 % (chamfered) and 6.2e-3, +0.40 % (circle).
 TEST(WallParticles, StillChamferedTank) { expectStillTank(chamferedTank, 15, 1); }
 
 TEST(WallParticles, StillCircularTank) { expectStillTank(circularTank, 15, 1); }
@@ -220,7 +225,7 @@ TEST(WallParticles, StillCircularTank) { expectStillTank(circularTank, 15, 1); }
 // add 8 end plates of the section's nodes, and the periodic ends test the wall particles' images),
 // coarse: R = 0.1, dx = 0.01, 4 spacings long, c0 = 10 sqrt(gH). Twice StillBoxTank's bounds: at
 // H/dx = 10, half its resolution, the lattice's pressure error at the wall and the start's transient
-// are about twice as large. Measured 1.1e-2 and +1.1 %.
+// are about twice as large. Measured 1.1e-2 and +0.87 %.
 TEST(WallParticles, StillCylindricalTank3D)
 {
     expectStillTank<3>("dimension 3;\ndx 0.01;\n"
