@@ -358,7 +358,8 @@ void FlowSolver<D>::fillSources(const State& s, double t)
 // linear field continued, and the density diffusion across the wall pairs is not zero: 0.45 kg/m^3/s
 // in the bottom row of the still box, none with rho0); and a wall particle's volume is its lattice
 // cell's, dx^D, as the fluid's is (with m_w/rho_w, m_w = rho0 dx^D, the wall's volume falls short by
-// p_w/(rho0 c0^2) and the bottom row starts with a downward acceleration of 0.065 g; 0.003 g with dx^D).
+// p_w/(rho0 c0^2) and the bottom row starts with a downward acceleration of 0.065 g; 0.005 g with dx^D,
+// 0.0043 g of it the linear state equation's 1 - rho0/rho).
 template<int D>
 void FlowSolver<D>::extrapolateWallParticles(double t)
 {
