@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <unistd.h>
 
@@ -346,27 +347,24 @@ TEST(WallParticles, WallGuardReflectsThroughTheShapesWall)
     }
 }
 
-// `forces` on a shaped tank's wall (the patch `wall`, from the wall particles' pair forces): in the
-// still half-full circle the wall carries the water's weight. Averaged over 0.1 to 0.3 s (the start's
-// acoustic waves, period 2H/c0 = 13 ms, ride on it).
-TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
+// A still tank of fixed wall particles run to endTime with the function objects `functions`; each forces
+// object's force.dat row averaged over t > 0.1 s (the start's acoustic waves, period 2H/c0 = 13 ms,
+// ride on it), and the water's weight.
+std::map<std::string, std::vector<double>> meanForces(const MadeTank& t, const std::string& functions, double c0,
+                                                      double endTime, double& weight)
 {
-    const double c0 = 15, endTime = 0.3;
-    const MadeTank t = makeTank(circularTank, c0);
     FlowSolver<2> solver(makeSettings(t.spec.tank, presetText("deltaSPH", "walls { model fixedParticles; }"), rho0, nu, c0,
                                       vector(0, -g, 0)),
                          t.made.fluid);
     solver.setWallParticles(t.made.walls);
-    double weight = 0;
+    weight = 0;
     for (double m : solver.mass()) weight += m * g;
     const std::filesystem::path dir = std::filesystem::current_path() / ("testWallParticles_forces_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
+    const Dictionary dict = Dictionary::parse(functions, "<functions>");
     {
-        FunctionObjectList fos(Dictionary::parse("wall { type forces; patches (wall); }\n"
-                                                 "bottom { type forces; patches (wall); box ((-1 -1 -1) (1 0.05 1)); }\n",
-                                                 "<functions>"),
-                               FunctionObjectContext{dir, "0", 12});
+        FunctionObjectList fos(dict, FunctionObjectContext{dir, "0", 12});
         solver.setRecordWallForces(true);
         double time = 0;
         long index = 0;
@@ -377,7 +375,9 @@ TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
         }
         fos.flush();
     }
-    auto meanForce = [&](const std::string& name) {
+    std::map<std::string, std::vector<double>> means;
+    for (const std::string& name : dict.keys())
+    {
         std::ifstream is(dir / "postProcessing" / name / "0" / "force.dat");
         std::string line;
         std::vector<double> sum(10, 0.0);
@@ -385,8 +385,6 @@ TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
         while (std::getline(is, line))
         {
             if (line.empty() || line[0] == '#') continue;
-            for (char& ch : line)
-                if (ch == '(' || ch == ')') ch = ' ';
             std::istringstream ls(line);
             std::vector<double> row(10);
             for (double& v : row) ls >> v;
@@ -396,9 +394,22 @@ TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
         }
         EXPECT_GT(n, 100) << name;
         for (double& v : sum) v /= static_cast<double>(std::max(n, 1L));
-        return sum;
-    };
-    const auto wall = meanForce("wall"), bottom = meanForce("bottom");
+        means[name] = sum;
+    }
+    std::filesystem::remove_all(dir);
+    return means;
+}
+
+// `forces` on a shaped tank's wall (the patch `wall`, from the wall particles' pair forces): in the
+// still half-full circle the wall carries the water's weight.
+TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
+{
+    double weight = 0;
+    auto f = meanForces(makeTank(circularTank, 15),
+                        "wall { type forces; patches (wall); }\n"
+                        "bottom { type forces; patches (wall); box ((-1 -1 -1) (1 0.05 1)); }\n",
+                        15, 0.3, weight);
+    const auto &wall = f["wall"], &bottom = f["bottom"];
     std::cout << "wall force / weight: (" << wall[1] / weight << ", " << -wall[2] / weight << "), below y = 0.05: "
               << -bottom[2] / weight << "\n";
     // The bound for the box's floor (testFunctionObjects): the weight within 0.5 %, downward,
@@ -408,7 +419,25 @@ TEST(WallParticles, ForcesOnTheCircularWallCarryTheWeight)
     // The part of the wall below y = 0.05 (half the depth) carries less than the whole, but most of it.
     EXPECT_LT(-bottom[2], -wall[2]);
     EXPECT_GT(-bottom[2], 0.5 * -wall[2]);
-    std::filesystem::remove_all(dir);
+}
+
+// In a box the wall particles' pairs are booked on the sides they lie beyond (as the mirror ghosts' on
+// the wall that mirrored them): the floor carries the weight, as with ghosts (testFunctionObjects), and
+// the sides together are the whole wall.
+TEST(WallParticles, ForcesOnTheBoxFloorCarryTheWeight)
+{
+    double weight = 0;
+    auto f = meanForces(makeTank(boxTankDict, 15),
+                        "floor { type forces; patches (yMin); }\n"
+                        "sides { type forces; patches (xMin xMax yMax); }\n"
+                        "wall { type forces; patches (wall); }\n",
+                        15, 0.3, weight);
+    const auto &floor = f["floor"], &sides = f["sides"], &wall = f["wall"];
+    std::cout << "floor force / weight: " << -floor[2] / weight << "\n";
+    // The bound for the floor (0.5 %), and no net sideways push from the symmetric sides.
+    EXPECT_NEAR(-floor[2] / weight, 1.0, 0.005);
+    EXPECT_NEAR(sides[1] / weight, 0.0, 1e-3);
+    for (std::size_t k = 1; k < 10; ++k) EXPECT_NEAR(wall[k], floor[k] + sides[k], 1e-9 * weight) << "column " << k;
 }
 
 } // namespace
