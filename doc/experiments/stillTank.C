@@ -8,7 +8,8 @@
 //       doc/experiments/stillTank.C -o stillTank build/lib/libsphModels.a build/lib/libparticleFields.a -lz
 //   OMP_NUM_THREADS=1 SHAPE=circle DX=0.005 C0=15 T=1 PRINT=0.1 ./stillTank
 // Environment: SHAPE box|chamfer|circle|periodic (the box periodic in x: a surface without walls), DX, C0, NU, T (end time), PRINT, PRESET (a file of
-// etc/caseDicts/sphSchemes, default deltaSPH), EXTRA (sphSchemes text appended), ACC=file (write each
+// etc/caseDicts/sphSchemes, default deltaSPH), EXTRA (sphSchemes text appended), GHOSTS=1 (mirror ghosts
+// instead of the wall particles; box and periodic only), ACC=file (write each
 // particle's x y, du/dt, drho/dt, wall distance and depth at t = 0 instead of running).
 #include "blockParticles.H"
 #include "caseProperties.H"
@@ -40,11 +41,12 @@ int main()
     const BlockParticlesSpec spec = readBlockParticlesDict(Dictionary::parse(d.str(), "blockParticlesDict"));
     const BlockParticlesResult made = generateParticles(spec, TransportProperties{rho0, nu, c0}, vector(0, -g, 0));
     std::ifstream is(std::string("etc/caseDicts/sphSchemes/") + envs("PRESET", "deltaSPH"));
-    std::stringstream ss; ss << is.rdbuf() << "\nwalls { model fixedParticles; }\n" << envs("EXTRA", "") << "\n";
+    const bool ghosts = getenv("GHOSTS") != nullptr;  // mirror ghosts instead (a box only)
+    std::stringstream ss; ss << is.rdbuf() << (ghosts ? "\n" : "\nwalls { model fixedParticles; }\n") << envs("EXTRA", "") << "\n";
     FlowSettings s; s.tank = spec.tank; s.transport.rho0 = rho0; s.transport.nu = nu; s.transport.c0 = c0; s.gravity = vector(0, -g, 0);
     s.schemes = SphSchemes::read(Dictionary::parse(ss.str(), "<sphSchemes>"), spec.tank.dx, 2, nu, c0);
     FlowSolver<2> solver(s, made.fluid);
-    solver.setWallParticles(made.walls);
+    if (!ghosts) solver.setWallParticles(made.walls);
     const double U = std::sqrt(g * H);
     if (getenv("ACC"))
     {
