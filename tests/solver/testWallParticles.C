@@ -2,8 +2,10 @@
 // stays still with the hydrostatic pressure, as with mirror ghosts, made by hand or by blockParticles;
 // the dam break front is that of the mirror ghosts; shaped tanks (chamfered box, circle, cylinder) stay
 // still within the box's bounds, the wall guard reflects through their own wall and `forces` sees it.
-// The issue's 1e-3 sqrt(gH) after 1 s is met by no tank at H/dx = 20: doc/architecture.md, "The still
-// tank", has the measurements (surface gravity waves from the free surface's truncated kernel).
+// The issue's 1e-3 sqrt(gH) after 1 s is met by no tank of wall particles at H/dx = 20 (mirror ghosts
+// meet it in the box: testHydrostatic): doc/architecture.md, "The still tank", has the measurements
+// (surface gravity waves started at the contact line, where the wall particles above the surface fill
+// part of the free surface's truncated kernel).
 #include "solverTestCases.H"
 
 #include "blockParticles.H"
@@ -146,10 +148,10 @@ TEST(WallParticles, StillBoxTank)
             if (x < 0 || x > W || y < 0) walls.positions().push_back(vector(x, y, 0));
     const StillResult r = runStill(tank, fluid, walls, c0, 0.0, H, 0.5);
     // The mirror ghosts' bounds for this tank (testHydrostatic: spurious velocities under 1 % of
-    // sqrt(gH), the bottom pressure within 1 %); measured 6.9e-3 and +0.36 %. The issue's 1e-3 is not
-    // met by either model at this resolution: the speed is that of surface gravity waves the free
-    // surface's truncated kernel starts, the same with c0 = 30, 2.4 times smaller at dx/2
-    // (doc/architecture.md, "The still tank").
+    // sqrt(gH), the bottom pressure within 1 %); measured 6.9e-3 and +0.36 %. The issue's 1e-3, which
+    // the ghosts meet here (1.5e-4), is not: the speed is that of surface gravity waves started at the
+    // contact line, the same with c0 = 30, 2.4 times smaller at dx/2 (doc/architecture.md, "The still
+    // tank").
     EXPECT_LT(r.maxSpeed, 1e-2);
     EXPECT_NEAR(r.bottomPressure, 1.0, 0.01);
 }
@@ -216,7 +218,7 @@ TEST(WallParticles, DamBreakFrontAsWithMirrorGhosts)
 // Tanks that are not boxes, from blockParticles (tankShape.H): the still water of StillBoxTank (H = 0.1,
 // dx = 0.005, deltaSPH) in a box with chamfered corners and in a half-full circle, for the issue's 1 s,
 // c0 = 15 as there. The bounds and their reason as in StillBoxTank (the mirror ghosts' bounds of
-// testHydrostatic); the issue's 1e-3 is met by neither wall model in the box at this resolution.
+// testHydrostatic); the issue's 1e-3 is not met at this resolution (StillBoxTank says why).
 // Measured 6.5e-3, +0.37 % (chamfered) and 6.2e-3, +0.40 % (circle).
 TEST(WallParticles, StillChamferedTank) { expectStillTank(chamferedTank, 15, 1); }
 
