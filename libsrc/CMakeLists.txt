@@ -1,3 +1,6 @@
 add_subdirectory(particleFields)
 add_subdirectory(models)
 add_subdirectory(postProcessing)
+if(SLOSHSPH_HAVE_MPI)
+  add_subdirectory(parallel)
+endif()

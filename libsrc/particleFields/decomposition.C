@@ -182,6 +182,13 @@ DecomposeParDict readDecomposeParDict(const fs::path& file, int dimension)
     if (dict.found("distributed") && dict.getBool("distributed"))
         failEntry(dict, "distributed", "distributed yes (processor folders on other roots) is not supported: expected no");
     dict.markKnown("roots");
+    if (dict.found("maxImbalance"))
+    {
+        d.maxImbalance = dict.getScalar("maxImbalance");
+        if (!(d.maxImbalance >= 1))
+            failEntry(dict, "maxImbalance", "expected the largest subdomain's particles over the mean, a number >= 1, found " +
+                                                std::to_string(d.maxImbalance));
+    }
     if (method == "bisection")
     {
         d.method = DecompositionMethod::bisection;

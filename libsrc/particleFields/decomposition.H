@@ -5,6 +5,7 @@
 //   method simple;          // simple | hierarchical | bisection (scotch is read as bisection, with a warning)
 //   simpleCoeffs { n (2 2 1); }                  // also spelt coeffs { } or simple { } (OpenFOAM-dev)
 //   hierarchicalCoeffs { n (2 2 1); order xyz; }
+//   maxImbalance 1.2;       // sphFlow -parallel: re-decompose above this max/mean particles per subdomain
 //
 // Every method cuts space with planes normal to the axes, so that a subdomain is a box (sides at
 // infinity where no cut bounds it) and a particle that moves is assigned by its position alone:
@@ -39,6 +40,8 @@ struct DecomposeParDict
     DecompositionMethod method = DecompositionMethod::simple;
     std::array<int, 3> n{{1, 1, 1}};       // simple, hierarchical: subdomains along x, y, z
     std::array<int, 3> order{{0, 1, 2}};   // hierarchical: the axes in the order they are cut
+    // sphFlow -parallel re-decomposes when the largest subdomain holds more than this over the mean
+    double maxImbalance = 1.2;
     std::filesystem::path file;
 };
 

@@ -1,1 +1,5 @@
-sloshsph_add_application(sphFlow LIBS sphModels sphPostProcessing caseCheck)
+if(SLOSHSPH_HAVE_MPI)
+  sloshsph_add_application(sphFlow LIBS sphModels sphPostProcessing caseCheck sphParallel)
+else()
+  sloshsph_add_application(sphFlow LIBS sphModels sphPostProcessing caseCheck)
+endif()

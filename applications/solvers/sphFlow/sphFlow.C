@@ -15,6 +15,11 @@
 #include "tankMotion.H"
 #include "timeFolders.H"
 #include "timeStepWatch.H"
+#ifdef SLOSHSPH_HAVE_MPI
+#include "parallelRun.H"
+#else
+namespace sph { template<int D> class ParallelRun; }  // -parallel is refused without MPI
+#endif
 
 #include <omp.h>
 
@@ -58,24 +63,50 @@ class Run
 public:
     // dryRun: everything read and checked, nothing written (no interrupted write put back, the function
     // objects built in a scratch folder); dryRunSummary() then says what the run would be.
-    Run(const fs::path& caseDir, const Tank& tank, bool dryRun) : caseDir_(caseDir)
+    // par: a parallel run's process (sphFlow -parallel), which reads and writes its processor folder.
+    Run(const fs::path& caseDir, const Tank& tank, bool dryRun, ParallelRun<D>* par = nullptr)
+        : caseDir_(caseDir), writeDir_(caseDir), par_(par)
     {
         control_ = ControlDict::read(caseDir);
         FlowSettings settings = readFlowSettings(caseDir, tank);
         settings.timeStep = timeStepControls();
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+        {
+            writeDir_ = par_->processorDir();
+            start_ = readStart(writeDir_, par_->commonStart(control_), tank, RecoverWrites::no);
+            checkParallelStart();
+        }
+        else
+#endif
         start_ = readStart(caseDir, control_, tank, dryRun ? RecoverWrites::no : RecoverWrites::yes);
         stepWatch_ = TimeStepWatch(TimeStepWatch::Settings{control_.minDeltaTFraction});
-        for (const TimeDir& t : listTimes(caseDir)) foldersBeforeRun_.insert(t.name);
+        for (const TimeDir& t : listTimes(writeDir_)) foldersBeforeRun_.insert(t.name);
         // %.{p}g with p < 17 does not round-trip every double.
         if (control_.writeOptions.format == WriteFormat::ascii && control_.writeOptions.precision < 17)
             std::cerr << "--> sloshSPH Warning: " << control_.file.string() << ": writeFormat ascii with writePrecision "
                       << control_.writeOptions.precision << ": restarts from ascii time folders are exact only at "
                          "writePrecision 17 (or use writeFormat binary)\n";
-        solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);
-        setWallParticles(*solver_, start_, caseDir);
-        solver_->works() = start_.works;
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+        {
+            solver_ = par_->makeSolver(settings, start_.fluid, start_.carriedSets);
+            // Every processor's uniform/time holds the whole run's works: rank 0 carries them on.
+            if (par_->comm().master()) solver_->works() = start_.works;
+            particles_ = par_->comm().sumAll(static_cast<long>(par_->halo().ownedCount()));
+            std::cout << "Parallel: " << par_->comm().size() << " processes, halo " << par_->halo().haloCount()
+                      << " particles on rank 0 (owned " << par_->halo().ownedCount() << ")\n";
+        }
+        else
+#endif
+        {
+            solver_ = std::make_unique<FlowSolver<D>>(settings, start_.fluid);
+            setWallParticles(*solver_, start_, caseDir);
+            solver_->works() = start_.works;
+            particles_ = static_cast<long>(solver_->size());
+        }
 
-        std::cout << "Dimension " << D << ", " << solver_->size() << " particles, rho0 = " << settings.transport.rho0
+        std::cout << "Dimension " << D << ", " << particles_ << " particles, rho0 = " << settings.transport.rho0
                   << ", nu = " << settings.transport.nu << ", c0 = " << settings.transport.c0 << "\n"
                   << "Frame " << (settings.motion.frame == Frame::tank ? "tank" : "inertial") << "\n"
                   << "Terms:\n" << settings.schemes.summary()
@@ -119,6 +150,9 @@ public:
             while (true)
             {
                 if (control_.reReadIfModified()) solver_->setTimeStepControls(timeStepControls());
+#ifdef SLOSHSPH_HAVE_MPI
+                if (par_) stopSignal = static_cast<int>(par_->comm().maxAll(static_cast<long>(stopSignal)));  // every process stops
+#endif
                 if (stopSignal != 0)
                 {
                     stoppedBy = stopSignal;
@@ -160,18 +194,20 @@ public:
                 double dt;
                 try
                 {
+#ifdef SLOSHSPH_HAVE_MPI
+                    if (par_) par_->beforeStep(solver_, t);
+#endif
                     // The function objects sample at the step's start time, after its first stage.
                     dt = solver_->step(t, dtMax, [&] {
                         const auto start = std::chrono::steady_clock::now();
-                        const SolverFlowView<D> view(*solver_, t, index);
-                        functionObjects_.execute(view, false, timeFolderWritten);
+                        executeFunctionObjects(t, index, false, timeFolderWritten);
                         timeFolderWritten = false;
                         functionObjectSeconds_ += secondsSince(start);
                     });
                 }
                 catch (const FlowFailure& f)
                 {
-                    fail(t, index, lastDt, f.what());
+                    failOrAbort(t, index, lastDt, f.what());
                     return 1;
                 }
                 // The collapse check uses the stability limit: a step clipped to a write time may be short.
@@ -209,10 +245,10 @@ public:
                               << std::setprecision(4) << dt << " ("
                               << (dt < solver_->lastStableDeltaT() * (1 - 1e-6) ? "maxDeltaT, write or end time; " : "")
                               << FlowSolver<D>::limitName(solver_->lastBindingLimit()) << " limit "
-                              << solver_->lastStableDeltaT() << ")  particles " << solver_->size() << "  clock "
+                              << solver_->lastStableDeltaT() << ")  particles " << particles_ << "  clock "
                               << std::setprecision(4) << elapsed << " s  left ~ "
                               << (done > 0 ? elapsed * (1 - done) / done : 0.0) << " s" << std::endl;  // a log read while it runs
-                    if (solver_->lastBindingLimit() == FlowSolver<D>::TimeStepLimit::diffusion) logDiffusivityHotSpot();
+                    if (!par_ && solver_->lastBindingLimit() == FlowSolver<D>::TimeStepLimit::diffusion) logDiffusivityHotSpot();
                 }
             }
             const auto endStart = std::chrono::steady_clock::now();
@@ -221,13 +257,13 @@ public:
         }
         catch (const FlowFailure& f)
         {
-            fail(t, index, lastDt, f.what());
+            failOrAbort(t, index, lastDt, f.what());
             return 1;
         }
         // No step, no rows: an earlier run's files of the same start time are left as they were.
         if (index != start_.index) functionObjects_.flush();
         // The wall fix-up is a guard: a wall that leaks is a defect of the boundary, said once at the end.
-        if (const long leaked = solver_->diagnostics().wallReflections; leaked > 0)
+        if (const long leaked = diagnostics().wallReflections; leaked > 0)
         {
             // With fixed wall particles the guard reflects at the tank's box planes (for a shaped tank
             // its bounding box), not at the wall the particles model: say which.
@@ -238,7 +274,7 @@ public:
         }
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
-                  << (index - start_.index) * solver_->size() / std::max(elapsed, 1e-9) << " particle-steps/s, "
+                  << (index - start_.index) * particles_ / std::max(elapsed, 1e-9) << " particle-steps/s, "
                   << omp_get_max_threads() << " threads)\n";
         writePhaseTable(std::cout, solver_->phaseTimes(),
                         {{"function objects", functionObjectSeconds_}, {"writing", writeSeconds_}}, elapsed);
@@ -251,6 +287,12 @@ public:
 
 private:
     fs::path caseDir_;
+    fs::path writeDir_;          // where the time folders are: the case, or a parallel run's processor folder
+    ParallelRun<D>* par_ = nullptr;
+    long particles_ = 0;         // fluid particles (of every process)
+    bool hasFunctionObjects_ = false;  // on any process (rank 0 holds a parallel run's)
+    bool hasEnergy_ = false;           // an energy function object: uniform/time gets its reference
+    EnergyState reference_;
     ControlDict control_;
     StartPoint start_;
     std::unique_ptr<FlowSolver<D>> solver_;
@@ -292,16 +334,40 @@ private:
 
     EnergyState energyState() const
     {
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_) return par_->energies(*solver_);
+#endif
         const auto e = solver_->energies();
         return EnergyState{e.EK, e.EP, e.EC};
     }
 
     void createFunctionObjects()
     {
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+        {
+            // Rank 0 holds the function objects and writes their files, from the gathered flow.
+            if (par_->comm().master())
+                functionObjects_ = FunctionObjectList(control_.functions,
+                                                      FunctionObjectContext{caseDir_, start_.name, control_.writeOptions.precision});
+            energy_ = functionObjects_.find<EnergyFunctionObject>();
+            int flags[3] = {!functionObjects_.objects().empty(), energy_ != nullptr, functionObjects_.needsWallForces()};
+            par_->comm().broadcast(flags, sizeof flags);
+            hasFunctionObjects_ = flags[0];
+            hasEnergy_ = flags[1];
+            reference_ = start_.hasEnergyReference ? start_.E0 : energyState();
+            if (energy_) energy_->setReference(reference_);
+            solver_->setRecordWallForces(flags[2]);
+            for (const auto& fo : functionObjects_.objects())
+                std::cout << "Function object " << fo->name() << " (" << fo->type() << "): " << fo->summary() << "\n";
+            return;
+        }
+#endif
         functionObjects_ = FunctionObjectList(control_.functions,
                                               FunctionObjectContext{caseDir_, start_.name, control_.writeOptions.precision});
         energy_ = functionObjects_.find<EnergyFunctionObject>();
         if (energy_) energy_->setReference(start_.hasEnergyReference ? start_.E0 : energyState());
+        hasFunctionObjects_ = !functionObjects_.objects().empty();
         solver_->setRecordWallForces(functionObjects_.needsWallForces());
         for (const auto& fo : functionObjects_.objects())
             std::cout << "Function object " << fo->name() << " (" << fo->type() << "): " << fo->summary() << "\n";
@@ -310,13 +376,74 @@ private:
     // The last rows, at the end time, with the powers (and wall forces) of one more evaluation.
     void executeFunctionObjectsAtEnd(double t, long index, bool timeFolderWritten)
     {
-        if (functionObjects_.objects().empty() || index == start_.index) return;
+        if (!hasFunctionObjects_ || index == start_.index) return;
         typename FlowSolver<D>::Derivative k;
         typename FlowSolver<D>::StageInfo info;
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_) par_->halo().refreshHalo(solver_->state());  // the step left the halo's own update
+#endif
         solver_->evaluate(solver_->state(), t, k, info);
-        const SolverFlowView<D> view(*solver_, t, index);
-        functionObjects_.execute(view, true, timeFolderWritten);
+        executeFunctionObjects(t, index, true, timeFolderWritten);
         functionObjects_.flush();
+    }
+
+    // The function objects' rows at t: from the solver, or (parallel) from the flow gathered on rank 0.
+    void executeFunctionObjects(double t, long index, bool atEnd, bool timeFolderWritten)
+    {
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+        {
+            if (!hasFunctionObjects_) return;
+            const GatheredFlowView view = par_->gather(*solver_, t, index);
+            if (par_->comm().master()) functionObjects_.execute(view, atEnd, timeFolderWritten);
+            return;
+        }
+#endif
+        const SolverFlowView<D> view(*solver_, t, index);
+        functionObjects_.execute(view, atEnd, timeFolderWritten);
+    }
+
+    typename FlowSolver<D>::Diagnostics diagnostics() const
+    {
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_) return par_->diagnostics(*solver_);
+#endif
+        return solver_->diagnostics();
+    }
+
+    // A parallel run's fluid has the fields the solver computes only: a carried field would have to
+    // migrate with its particles.
+    void checkParallelStart() const
+    {
+        const std::set<std::string> computed{"positions", "U", "rho", "p", "m", "id"};
+        std::vector<std::string> extra;
+        for (const auto& [n, f] : start_.fluid.scalarFields()) if (!computed.count(n)) extra.push_back(n);
+        for (const auto& [n, f] : start_.fluid.vectorFields()) if (!computed.count(n)) extra.push_back(n);
+        for (const auto& [n, f] : start_.fluid.labelFields()) if (!computed.count(n)) extra.push_back(n);
+        if (!extra.empty())
+            throw IOError((writeDir_ / start_.name / "fluid" / extra[0]).string(), 0, extra[0],
+                          "sphFlow -parallel carries no fluid field that the solver does not compute: expected only "
+                          "U, rho, p, m and id (run it serially, or remove the field)");
+        if (!start_.fluid.hasLabel("id"))
+            throw IOError((writeDir_ / start_.name / "fluid").string(), 0, "id", "sphFlow -parallel needs the particles' id");
+    }
+
+    // A failure on one process stops every process (the others would wait for it at the next exchange),
+    // naming the process; the last complete time is in every processor folder for a restart.
+    void failOrAbort(double t, long index, double dt, const std::string& why)
+    {
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+        {
+            std::ostringstream os;
+            os << "\n--> sloshSPH FATAL ERROR on process " << par_->comm().rank() << " of " << par_->comm().size()
+               << ": the run cannot go on at time " << std::setprecision(10) << t << " (step " << index << "):\n    " << why
+               << "\n    the job stops; restart from the latest time in every processor folder";
+            if (par_->comm().master()) functionObjects_.flush();
+            par_->comm().abort(os.str());
+        }
+#endif
+        fail(t, index, dt, why);
     }
 
     void writeTime(double t, const std::string& name, long index, double dt, PurgeOld purge)
@@ -328,7 +455,11 @@ private:
             std::chrono::steady_clock::time_point start;
             ~BookWrite() { seconds += secondsSince(start); }
         } bookWrite{writeSeconds_, start};
+#ifdef SLOSHSPH_HAVE_MPI
+        ParticleSet fluid = par_ ? par_->ownedSet(*solver_) : solver_->toParticleSet("fluid");
+#else
         ParticleSet fluid = solver_->toParticleSet("fluid");
+#endif
         // The fluid's own fields that no model computes (a marker, a user's tag) move with their particles:
         // the solver keeps the particles' order.
         for (const auto& [n, f] : start_.fluid.scalarFields())
@@ -348,10 +479,18 @@ private:
         u.set("index", index);
         u.set("deltaT", std::max(dt, 0.0));
         u.set("deltaT0", std::max(dt, 0.0));
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+        {
+            const ChannelArray works = par_->works(*solver_);  // every processor's file: the whole run's
+            if (hasEnergy_) writeSavedEnergy(u.setDict("energy"), works, reference_);
+        }
+        else
+#endif
         if (energy_) writeSavedEnergy(u.setDict("energy"), solver_->works(), energy_->reference());
-        writeTimeFolder(caseDir_, name, sets, u, control_.writeOptions);
-        if (purge == PurgeOld::yes) purgeTimeFolders(caseDir_, control_.purgeWrite);
-        const auto d = solver_->diagnostics();
+        writeTimeFolder(writeDir_, name, sets, u, control_.writeOptions);
+        if (purge == PurgeOld::yes) purgeTimeFolders(writeDir_, control_.purgeWrite);
+        const auto d = diagnostics();
         std::cout << "Writing time " << name << ": p in [" << d.pMin << ", " << d.pMax << "], |U|max " << d.UMax;
         if (d.freeSurfaceCount >= 0) std::cout << ", free-surface particles " << d.freeSurfaceCount;
         if (d.wallReflections > 0) std::cout << ", wall reflections so far " << d.wallReflections;
@@ -418,13 +557,50 @@ private:
 
 } // namespace
 
+// The streams get their own buffers back before the null one goes (static destruction flushes them).
+struct RestoreStreams
+{
+    std::streambuf* out = std::cout.rdbuf();
+    std::streambuf* err = std::cerr.rdbuf();
+    ~RestoreStreams()
+    {
+        std::cout.rdbuf(out);
+        std::cerr.rdbuf(err);
+    }
+};
+
+// Discards what it is given: the standard streams of a parallel run's processes other than rank 0.
+struct NullBuffer : std::streambuf
+{
+    int overflow(int c) override { return c; }
+};
+
 int main(int argc, char** argv)
 {
+    bool parallel = false;
+    for (int i = 1; i < argc; ++i) parallel = parallel || std::string(argv[i]) == "-parallel" || std::string(argv[i]) == "--parallel";
+#ifdef SLOSHSPH_HAVE_MPI
+    // MPI before anything reads the arguments; only rank 0 logs.
+    std::unique_ptr<Communicator> comm;
+    NullBuffer null;
+    RestoreStreams restore;
+    if (parallel)
+    {
+        comm = std::make_unique<Communicator>(argc, argv);
+        if (!comm->master())
+        {
+            std::cout.rdbuf(&null);
+            std::cerr.rdbuf(&null);
+        }
+    }
+#endif
     return runMain([&] {
         Application app("sphFlow", "Weakly-compressible SPH solver for violent sloshing (standard SPH to delta-LES-SPH ALE).");
         app.options().add_options()
             ("dry-run", "read and check the case, print the particles, spacing, start time-step limits and memory; "
-                        "write nothing and take no step");
+                        "write nothing and take no step")
+            ("parallel", "run under mpirun, one process per subdomain of system/decomposeParDict: each reads and "
+                         "writes its processor<N>/ (sphDecompose, sphReconstruct; doc/parallel.md)");
         if (!app.parse(argc, argv)) return 0;
         const Tank tank = readTank(app.casePath());
         const bool dryRun = app.has("dry-run");
@@ -434,7 +610,35 @@ int main(int argc, char** argv)
             std::cout << run.dryRunSummary() << "Dry run: the case was read and checked; nothing was written\n";
             return 0;
         };
-        if (tank.dimension == 2) status = go(Run<2>(app.casePath(), tank, dryRun));
+        if (parallel)
+        {
+#ifdef SLOSHSPH_HAVE_MPI
+            if (dryRun) throw std::invalid_argument("-dry-run and -parallel: check the case with a serial sphFlow -dry-run");
+            // A process that fails stops the job (the others would wait for it), naming itself.
+            try
+            {
+                if (tank.dimension == 2)
+                {
+                    ParallelRun<2> par(*comm, app.casePath(), tank);
+                    status = Run<2>(app.casePath(), tank, false, &par).run();
+                }
+                else
+                {
+                    ParallelRun<3> par(*comm, app.casePath(), tank);
+                    status = Run<3>(app.casePath(), tank, false, &par).run();
+                }
+            }
+            catch (const std::exception& e)
+            {
+                comm->abort("\n--> sloshSPH FATAL ERROR on process " + std::to_string(comm->rank()) + " of " +
+                            std::to_string(comm->size()) + ":\n" + e.what() + "\n");
+            }
+#else
+            throw std::invalid_argument("-parallel: this sphFlow was built without MPI (configure with -DSLOSHSPH_MPI=ON "
+                                        "where Open MPI's libopenmpi-dev is installed; doc/parallel.md)");
+#endif
+        }
+        else if (tank.dimension == 2) status = go(Run<2>(app.casePath(), tank, dryRun));
         else status = go(Run<3>(app.casePath(), tank, dryRun));
         if (status != 0) return status;
         return app.end();

@@ -777,11 +777,14 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     auto pass = [&](auto withRuntime) {
         constexpr bool runtime = decltype(withRuntime)::value;
         forEachChunk(N, [&](std::size_t c, std::size_t begin, std::size_t end) {
-        ChunkSums& cs = chunks[c];
+        ChunkSums& chunkSums = chunks[c];
         thread_local std::vector<TermSums<D>> runtimeSums;
         thread_local std::vector<double> runtimeScales;
+        thread_local ChunkSums haloSums;  // a parallel run's halo targets book here, into nothing
         for (std::size_t i = begin; i < end; ++i)
         {
+            if (isHalo(i)) haloSums.runtimeWallForce.resize(R, Vec::Zero());
+            ChunkSums& cs = isHalo(i) ? haloSums : chunkSums;
             const double rhoi = s.rho[i];
             const PairTarget<D> target{i, s.u[i], du_[i], gradRho_[i], rhoi, p_[i], nuT_[i], nuD_[i], 1.0 / rhoi,
                                        rho0 / rhoi * K, fsOn && flag_[i] != SurfaceFlag::interior};
@@ -1037,6 +1040,7 @@ void FlowSolver<D>::checkState(const State& s, double t) const
     const Vec offset = wallOffset(t);
     for (std::size_t i = 0; i < size(); ++i)
     {
+        if (isHalo(i)) continue;  // its owner checks it
         const bool finite = s.x[i].allFinite() && s.u[i].allFinite() && std::isfinite(s.rho[i]);
         auto where = [&] {
             std::ostringstream os;
@@ -1090,6 +1094,7 @@ ChannelArray FlowSolver<D>::reflectAtWalls(State& s, double t)
     const Vec g = toDim<Vec>(settings_.gravity);
     for (std::size_t i = 0; i < size(); ++i)
     {
+        if (isHalo(i)) continue;  // its owner reflects it, and books the work
         for (int a = 0; a < D; ++a)
         {
             for (int upper = 0; upper < 2; ++upper)
@@ -1135,7 +1140,9 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
 {
     const std::size_t N = size();
     StageInfo info[4];
+    if (stageExchange_) stageExchange_(state_);
     evaluate(state_, t, k_[0], info[0]);
+    if (stageInfoReduction_) stageInfoReduction_(info[0]);
     if (atStepStart) atStepStart();
     // Stages 2 to 4 leave lastPowers() and the recorded wall forces at the step's start.
     struct InsideStep
@@ -1163,6 +1170,7 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
             stageState_.rho[i] = state_.rho[i] + a * k.drho[i];
         }
         wrapPeriodic(stageState_);
+        if (stageExchange_) stageExchange_(stageState_);
         clock.book(Phase::integration);
     };
     combine(k_[0], 0.5 * dt);
@@ -1200,11 +1208,13 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
 }
 
 template<int D>
-typename FlowSolver<D>::Energies FlowSolver<D>::energies(const State& s) const
+typename FlowSolver<D>::Energies fluidEnergies(const typename FlowSolver<D>::State& s, const std::vector<double>& m,
+                                               const Eigen::Matrix<double, D, 1>& g, double rho0, double c0,
+                                               const std::uint8_t* skip)
 {
-    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
-    const Vec g = toDim<Vec>(settings_.gravity);
-    const std::size_t N = size();
+    using Energies = typename FlowSolver<D>::Energies;
+    const double c02 = c0 * c0;
+    const std::size_t N = m.size();
     std::vector<Energies> chunks(chunkCount(N));
 #pragma omp parallel for schedule(static)
     for (std::size_t c = 0; c < chunks.size(); ++c)
@@ -1212,11 +1222,12 @@ typename FlowSolver<D>::Energies FlowSolver<D>::energies(const State& s) const
         Energies e;
         for (std::size_t i = c * chunkSize; i < std::min(N, (c + 1) * chunkSize); ++i)
         {
-            e.EK += 0.5 * m_[i] * s.u[i].squaredNorm();
-            e.EP -= m_[i] * g.dot(s.x[i]);
+            if (skip && skip[i]) continue;
+            e.EK += 0.5 * m[i] * s.u[i].squaredNorm();
+            e.EP -= m[i] * g.dot(s.x[i]);
             // e(rho) = c0^2 [ln(rho/rho0) + rho0/rho - 1]: the integral of p/rho^2 (physics.md 3.1)
             const double ratio = rho0 / s.rho[i];
-            e.EC += m_[i] * c02 * (-std::log(ratio) + ratio - 1);
+            e.EC += m[i] * c02 * (-std::log(ratio) + ratio - 1);
         }
         chunks[c] = e;
     }
@@ -1228,6 +1239,13 @@ typename FlowSolver<D>::Energies FlowSolver<D>::energies(const State& s) const
         total.EC += e.EC;
     }
     return total;
+}
+
+template<int D>
+typename FlowSolver<D>::Energies FlowSolver<D>::energies(const State& s) const
+{
+    return fluidEnergies<D>(s, m_, toDim<Vec>(settings_.gravity), settings_.transport.rho0, settings_.transport.c0,
+                            halo_.empty() ? nullptr : halo_.data());
 }
 
 template<int D>
@@ -1264,6 +1282,8 @@ typename FlowSolver<D>::Diagnostics FlowSolver<D>::diagnostics() const
     d.pMax = -HUGE_VAL;
     for (std::size_t i = 0; i < size(); ++i)
     {
+        if (isHalo(i)) continue;
+        ++d.particles;
         const double p = c02 * (state_.rho[i] - rho0);
         d.pMin = std::min(d.pMin, p);
         d.pMax = std::max(d.pMax, p);
@@ -1279,17 +1299,20 @@ typename FlowSolver<D>::Diagnostics FlowSolver<D>::diagnostics() const
         long paired = 0;
         for (std::size_t i = 0; i < size(); ++i)
         {
+            if (isHalo(i)) continue;
             for (std::size_t q = nbrStart_[i]; q < nbrEnd_[i]; ++q)
             {
                 const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
                 if (j < size() && (state_.x[i] - state_.x[j]).squaredNorm() < r2) { ++paired; break; }
             }
         }
-        d.pairedShare = static_cast<double>(paired) / static_cast<double>(size());
+        d.paired = paired;
+        d.pairedShare = static_cast<double>(paired) / static_cast<double>(std::max(d.particles, 1L));
     }
     if (settings_.schemes.freeSurface.enabled() && flag_.size() == size())
     {
-        d.freeSurfaceCount = std::count(flag_.begin(), flag_.end(), SurfaceFlag::surface);
+        d.freeSurfaceCount = 0;
+        for (std::size_t i = 0; i < size(); ++i) d.freeSurfaceCount += !isHalo(i) && flag_[i] == SurfaceFlag::surface;
     }
     return d;
 }
@@ -1308,5 +1331,9 @@ std::string FlowSolver<D>::cavitationWarning(const Diagnostics& d)
 
 template class FlowSolver<2>;
 template class FlowSolver<3>;
+template FlowSolver<2>::Energies fluidEnergies<2>(const FlowSolver<2>::State&, const std::vector<double>&,
+                                                  const Eigen::Matrix<double, 2, 1>&, double, double, const std::uint8_t*);
+template FlowSolver<3>::Energies fluidEnergies<3>(const FlowSolver<3>::State&, const std::vector<double>&,
+                                                  const Eigen::Matrix<double, 3, 1>&, double, double, const std::uint8_t*);
 
 } // namespace sph

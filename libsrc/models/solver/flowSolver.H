@@ -127,6 +127,7 @@ public:
     const State& state() const { return state_; }
     State& state() { return state_; }
     const std::vector<double>& mass() const { return m_; }
+    const std::vector<label>& ids() const { return id_; }
 
     // The right-hand side at time t (public for tests).
     void evaluate(const State& s, double t, Derivative& out, StageInfo& info);
@@ -183,6 +184,18 @@ public:
     // Current fields as a particle set: positions, U, rho, p, m, id.
     ParticleSet toParticleSet(const std::string& name = "fluid") const;
 
+    // A parallel run's hooks (libsrc/parallel/haloExchange.H); unset in a serial run, which then costs
+    // one branch a stage. The halo: particles that another process owns, held here as fluid particles
+    // in id order among the owned ones (so every target gathers in the serial run's order), evaluated
+    // but left out of every sum and maximum (powers, energies, the time step's maxima, the diagnostics)
+    // and of the state checks: their state is the owner's, refreshed before every stage.
+    void setHalo(std::vector<std::uint8_t> halo) { halo_ = std::move(halo); }
+    bool isHalo(std::size_t i) const { return !halo_.empty() && halo_[i] != 0; }
+    // Before each stage's evaluation (the state it evaluates): the halo's state from its owners.
+    void setStageExchange(std::function<void(State&)> f) { stageExchange_ = std::move(f); }
+    // After the first stage's evaluation: its maxima over every process (the time step is global).
+    void setStageInfoReduction(std::function<void(StageInfo&)> f) { stageInfoReduction_ = std::move(f); }
+
     // Diagnostics of the current state.
     struct Diagnostics
     {
@@ -192,6 +205,7 @@ public:
         // The share of fluid particles with a fluid neighbour closer than pairedDistance dx: 0 on a
         // lattice; particles pairing and clumping (numerical cavitation) raise it.
         double pairedShare = 0;
+        long particles = 0, paired = 0;  // the (owned) particles counted, and those paired
     };
     Diagnostics diagnostics() const;
     // Numerical cavitation, standardSPH's failure under negative pressure (particles pair and clump,
@@ -337,7 +351,18 @@ private:
     void recordWallPair(std::size_t i, std::size_t ghost, const Vec& pressureForce, const Vec& viscousForce,
                         const Tank& tank, const Vec& offset);
     long reflections_ = 0;
+    std::vector<std::uint8_t> halo_;  // a parallel run's halo particles (empty: none)
+    std::function<void(State&)> stageExchange_;
+    std::function<void(StageInfo&)> stageInfoReduction_;
 };
+
+// Kinetic, potential and compressible energies of N fluid particles, summed in the solver's fixed
+// chunks (so that the sum over the same particles in the same order is the same number); `skip`, when
+// not null, leaves out the particles it marks.
+template<int D>
+typename FlowSolver<D>::Energies fluidEnergies(const typename FlowSolver<D>::State& s, const std::vector<double>& m,
+                                               const Eigen::Matrix<double, D, 1>& g, double rho0, double c0,
+                                               const std::uint8_t* skip = nullptr);
 
 extern template class FlowSolver<2>;
 extern template class FlowSolver<3>;
