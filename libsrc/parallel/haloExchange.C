@@ -126,6 +126,7 @@ void HaloExchange<D>::distribute(std::vector<Particle> owned)
     xDistributed_.resize(local_.size());
     for (std::size_t n = 0; n < local_.size(); ++n)
         for (int a = 0; a < D; ++a) xDistributed_[n][a] = local_[n].x[a];
+    xLast_ = xDistributed_;
 }
 
 template<int D>
@@ -218,12 +219,18 @@ void HaloExchange<D>::refreshHalo(State& s) const
 }
 
 template<int D>
-double HaloExchange<D>::maxDisplacement(const State& s) const
+std::pair<double, double> HaloExchange<D>::maxDisplacement(const State& s)
 {
-    double d = 0;
+    double d[2] = {0, 0};
     for (std::size_t i = 0; i < s.x.size(); ++i)
-        if (!halo_[i]) d = std::max(d, (s.x[i] - xDistributed_[i]).norm());
-    return comm_.maxAll(d);
+    {
+        if (halo_[i]) continue;
+        d[0] = std::max(d[0], (s.x[i] - xDistributed_[i]).norm());
+        d[1] = std::max(d[1], (s.x[i] - xLast_[i]).norm());
+        xLast_[i] = s.x[i];
+    }
+    comm_.maxAll(d, 2);
+    return {d[0], d[1]};
 }
 
 template<int D>

@@ -8,9 +8,9 @@
 // The halo is wide enough for an owned particle's right-hand side to be the serial one: its force pass
 // reads the gradient-pass results of its neighbours (one support), whose free-surface band reads the
 // surface flags of theirs (two), whose scan test reads their neighbours' positions (three). Plus the
-// skin: the sets are redistributed (migration) when a particle has moved more than skin/4 since the
-// last distribution, checked before each step, with a step moving a particle less than skin/4
-// (checked: FlowFailure otherwise), so no particle is more than skin/2 from where it was distributed.
+// skin: the sets are redistributed (migration) before a step in which a particle could pass skin/2
+// from where it was distributed (its displacement so far plus twice the last step's largest motion),
+// and a particle that passed it all the same stops the run (FlowFailure) instead of a wrong result.
 #pragma once
 
 #include "communicator.H"
@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace sph
@@ -62,9 +63,9 @@ public:
     // The halo's positions, velocities and densities from their owners' s. Collective.
     void refreshHalo(State& s) const;
 
-    // The largest distance an owned particle of s has moved since the distribution, over every
-    // process. Collective.
-    double maxDisplacement(const State& s) const;
+    // The largest distances an owned particle of s has moved since the distribution (first) and since
+    // the last call (second: a step's motion), over every process. Collective.
+    std::pair<double, double> maxDisplacement(const State& s);
     double skin() const { return skin_; }
 
     // Largest owned count over the mean, over every process. Collective.
@@ -79,7 +80,7 @@ private:
     std::vector<std::uint8_t> halo_;
     std::size_t haloCount_ = 0;
     std::vector<std::vector<int>> sendIndex_, recvIndex_;  // per process: local indices sent, received
-    std::vector<Vec> xDistributed_;                         // local positions at the distribution
+    std::vector<Vec> xDistributed_, xLast_;                 // local positions at the distribution, at the last call
 
     double boxDistance(const Vec& x, const SubdomainBox& box) const;
 };

@@ -82,7 +82,7 @@ std::unique_ptr<FlowSolver<D>> ParallelRun<D>::makeSolver(const FlowSettings& se
 {
     // The halo: three supports (see haloExchange.H) and the skin of the neighbour lists.
     const Kernel kernel(settings.schemes.kernel, D, settings.schemes.h);
-    const double skin = std::max(settings.schemes.neighbourSkinByH, 0.5) * settings.schemes.h;
+    const double skin = parallelSkinByH * settings.schemes.h;
     halo_ = std::make_unique<HaloExchange<D>>(comm_, tank_, 3 * kernel.supportRadius() + skin, skin);
     // Every process's wall particles, in id order (the serial run's order of the set).
     for (const ParticleSet& set : carriedSets)
@@ -167,16 +167,17 @@ std::unique_ptr<FlowSolver<D>> ParallelRun<D>::build(const FlowSettings& setting
 template<int D>
 void ParallelRun<D>::beforeStep(std::unique_ptr<Solver>& solver, double t)
 {
-    const double moved = halo_->maxDisplacement(solver->state());
+    const auto [moved, stepMotion] = halo_->maxDisplacement(solver->state());
     const double skin = halo_->skin();
     if (moved > skin / 2)
     {
         std::ostringstream os;
         os << "at time " << t << " a particle has moved " << moved << " m since the particles were distributed, more "
-           << "than half the skin (" << skin / 2 << " m) that the halo allows: a step moved it more than skin/4";
+           << "than the half skin (" << skin / 2 << " m) that the halo allows (the last step moved one " << stepMotion << " m)";
         throw FlowFailure(os.str());
     }
-    if (moved <= skin / 4) return;
+    // The next step may move a particle twice as far as the last did.
+    if (moved + 2 * stepMotion <= skin / 2) return;
     auto owned = halo_->owned(solver->state(), solver->mass(), solver->ids());
     ++redistributions_;
     if (halo_->imbalance() > maxImbalance_)

@@ -276,6 +276,12 @@ public:
         std::cout << "\nRan " << index - start_.index << " steps to time " << t << " in " << elapsed << " s ("
                   << (index - start_.index) * particles_ / std::max(elapsed, 1e-9) << " particle-steps/s, "
                   << omp_get_max_threads() << " threads)\n";
+#ifdef SLOSHSPH_HAVE_MPI
+        if (par_)
+            std::cout << "Parallel: " << par_->comm().size() << " processes, the particles redistributed "
+                      << par_->redistributions() << " times (re-decomposed " << par_->redecompositions()
+                      << "), imbalance now " << par_->imbalance() << "; the phases below are the last distribution's\n";
+#endif
         writePhaseTable(std::cout, solver_->phaseTimes(),
                         {{"function objects", functionObjectSeconds_}, {"writing", writeSeconds_}}, elapsed);
         // The process's CPU time (all threads): on a shared machine steadier than the wall time.
