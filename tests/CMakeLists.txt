@@ -27,6 +27,12 @@ sloshsph_add_test_suite(testModels models sphModels)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
 sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing caseCheck ZLIB::ZLIB)  # zlib: particlesToPNG's test decodes PNGs
 sloshsph_add_test_suite(testSolver solver sphModels sphPostProcessing)
+# sphFlow -parallel's tests (testParallel.C) run mpirun, and skip where the build has no MPI.
+if(SLOSHSPH_HAVE_MPI)
+  target_compile_definitions(testApplications PRIVATE SLOSHSPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+else()
+  target_compile_definitions(testApplications PRIVATE SLOSHSPH_MPIEXEC="")
+endif()
 
 # The foreign corpus: sphDictionary over the system/ dictionaries of OpenFOAM's example cases. Only
 # where Debian's openfoam-examples is installed (it is no build dependency); label openfoamExamples.
