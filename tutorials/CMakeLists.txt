@@ -26,6 +26,12 @@ foreach(tutorial IN LISTS sloshsph_tutorials)
   sloshsph_add_tutorial_test(tutorial.${tutorial} ${tutorial})
 endforeach()
 
+# The flagship on two processes (decomposed, mpirun, reconstructed), where the build has MPI; its
+# particles and budget equal the serial run's (tests/applications/testParallel.C compares them).
+if(SLOSHSPH_HAVE_MPI)
+  sloshsph_add_tutorial_test(tutorial.slowdHeave.parallel2 slowdHeave -parallel 2)
+endif()
+
 # Every preset runs the hydrostatic tank (the default run above is deltaSPH).
 foreach(preset standardSPH deltaLESSPH deltaALESPH)
   sloshsph_add_tutorial_test(tutorial.hydrostaticTank.${preset} hydrostaticTank -scheme ${preset})

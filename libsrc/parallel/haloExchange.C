@@ -50,6 +50,20 @@ double HaloExchange<D>::boxDistance(const Vec& x, const SubdomainBox& box) const
     return std::sqrt(d2);
 }
 
+// |x - y|, the shorter way round along a periodic axis (a particle wrapped across it has not jumped).
+template<int D>
+double HaloExchange<D>::periodicDistance(const Vec& x, const Vec& y) const
+{
+    Vec d = x - y;
+    for (int a = 0; a < D; ++a)
+    {
+        if (tank_.side(a, false) != BoundaryType::periodic) continue;
+        const double period = tank_.max[a] - tank_.min[a];
+        d[a] -= period * std::round(d[a] / period);
+    }
+    return d.norm();
+}
+
 template<int D>
 void HaloExchange<D>::distribute(std::vector<Particle> owned)
 {
@@ -225,8 +239,8 @@ std::pair<double, double> HaloExchange<D>::maxDisplacement(const State& s)
     for (std::size_t i = 0; i < s.x.size(); ++i)
     {
         if (halo_[i]) continue;
-        d[0] = std::max(d[0], (s.x[i] - xDistributed_[i]).norm());
-        d[1] = std::max(d[1], (s.x[i] - xLast_[i]).norm());
+        d[0] = std::max(d[0], periodicDistance(s.x[i], xDistributed_[i]));
+        d[1] = std::max(d[1], periodicDistance(s.x[i], xLast_[i]));
         xLast_[i] = s.x[i];
     }
     comm_.maxAll(d, 2);

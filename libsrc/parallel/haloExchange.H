@@ -83,6 +83,7 @@ private:
     std::vector<Vec> xDistributed_, xLast_;                 // local positions at the distribution, at the last call
 
     double boxDistance(const Vec& x, const SubdomainBox& box) const;
+    double periodicDistance(const Vec& x, const Vec& y) const;
 };
 
 extern template class HaloExchange<2>;

@@ -114,10 +114,13 @@ std::map<std::string, std::vector<double>> energyColumns(const fs::path& file)
 // The parallel run's reconstructed latest time holds the serial run's fluid files byte for byte; its
 // function objects' files are the serial ones' byte for byte (probes: the gathered particles in the
 // serial order), but for energy.dat: there the energies (summed over the gathered particles in the
-// serial order) are exact, and every work and power within 1e-12 of its column's largest value, the
-// residual (a difference of the works) within 1e-12 of the largest work. Measured: the works differ in
-// their last digit or two (slowdHeave -test 0.1 s on 3 processes: 1.3e-14 of WV, 1.9e-16 of Wext, the
-// residual 3e-17 against works of 5e-2).
+// serial order) are exact, and every work and power within 1e-11 of its column's largest value, the
+// residual (a difference of the works) within 1e-11 of the largest work. The works are per-process sums
+// added in rank order, so they differ from the serial sums by round-off, which energy.dat's 12
+// significant digits show as a unit or two of the last digit (measured: 1.3e-12 of the largest WN_wall
+// in the periodic column; slowdHeave -test 0.1 s on 3 processes: 1.3e-14 of WV, 1.9e-16 of Wext). A
+// wrong halo moves the particles themselves (one support instead of three: the flagship's particles
+// 0.3 mm, 0.12 dx, apart after 837 steps), which the fluid files catch.
 void expectSerialResult(const fs::path& serial, const fs::path& parallel)
 {
     run(app("sphReconstruct", parallel) + "-latestTime", parallel / "log.sphReconstruct");
@@ -154,7 +157,7 @@ void expectSerialResult(const fs::path& serial, const fs::path& parallel)
                 diff = std::max(diff, std::abs(column[i] - b.at(name)[i]));
             }
             if (name == "EK" || name == "EP" || name == "EC" || name == "Time" || name == "time") EXPECT_EQ(diff, 0) << name;
-            else EXPECT_LE(diff, 1e-12 * (name == "residual" ? largestWork : largest)) << name << " of " << parallel;
+            else EXPECT_LE(diff, 1e-11 * (name == "residual" ? largestWork : largest)) << name << " of " << parallel;
         }
     }
     EXPECT_GT(files, 0);
@@ -232,6 +235,55 @@ TEST(SphFlowParallel, DamBreakMigratesAndRebalancesAsSerial)
     run(mpirun(3) + app("sphFlow", fixed) + "-parallel", fixed / "log.sphFlow");
     EXPECT_EQ(redecompositions(fixed / "log.sphFlow"), 0);
     expectSerialResult(serial, fixed);
+}
+
+// A case of the test's own: a water column in a box, `boundary` its sides, `zMax` 0 for 2D.
+fs::path columnCase(const std::string& test, const std::string& boundary, double zMax, double endTime)
+{
+    const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testParallel_" + test + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    using sph::testing::writeDictionary;
+    const std::string z = std::to_string(zMax);
+    writeDictionary(dir / "system/blockParticlesDict",
+                    std::string("dimension ") + (zMax > 0 ? "3" : "2") + "; dx 0.004;\n"
+                    "tank { min (0 0 0); max (0.08 0.06 " + z + "); boundary { " + boundary + " } }\n"
+                    "regions { water { type box; min (0 0 0); max (0.04 0.04 " + z + "); } }\n");
+    writeDictionary(dir / "constant/transportProperties", "rho0 1000; nu 1e-6; c0 10;\n");
+    writeDictionary(dir / "constant/g", "value (0 -9.81 0);\n");
+    writeDictionary(dir / "system/sphSchemes", "#includeEtc \"caseDicts/sphSchemes/deltaALESPH\"\nparticleShifting { Uref 0.6; }\n");
+    writeDictionary(dir / "system/controlDict",
+                    "startFrom latestTime; endTime " + std::to_string(endTime) + "; deltaT 1e-4; writeControl adjustableRunTime; "
+                    "writeInterval " + std::to_string(endTime / 2) + "; writeFormat binary;\n"
+                    "functions { energy { type energy; writeControl timeStep; writeInterval 1; } }\n");
+    run(app("blockParticles", dir), dir / "log.blockParticles");
+    return dir;
+}
+
+// Periodic sides: a process at one end holds the other end's particles in its halo (the distance to
+// a box is measured the shorter way round), and its own periodic images are made of owned and halo
+// particles alike. The column collapses across the periodic x sides, 3 processes cut along x.
+TEST(SphFlowParallel, PeriodicColumnAsSerialOnThreeProcesses)
+{
+    SKIP_WITHOUT_MPI();
+    const fs::path serial = columnCase("periodic", "xMin periodic; xMax periodic; yMin wall; yMax wall;", 0, 0.1);
+    run(app("sphFlow", serial), serial / "log.sphFlow");
+    const fs::path dir = decomposedCopy(serial, "np3", 3);
+    run(mpirun(3) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
+    expectSerialResult(serial, dir);
+}
+
+// In 3D (FlowSolver<3>), hierarchical subdomains (2 2 1), the column collapsing into all four.
+TEST(SphFlowParallel, Column3DAsSerialOnFourProcesses)
+{
+    SKIP_WITHOUT_MPI();
+    const fs::path serial = columnCase("column3D", "xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall;", 0.02, 0.03);
+    run(app("sphFlow", serial), serial / "log.sphFlow");
+    const fs::path dir = decomposedCopy(serial, "np4", 4);
+    sph::testing::writeDictionary(dir / "system/decomposeParDict",
+                                  "numberOfSubdomains 4;\nmethod hierarchical;\nhierarchicalCoeffs { n (2 2 1); }\n");
+    run(app("sphDecompose", dir) + "-force", dir / "log.sphDecompose");
+    run(mpirun(4) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
+    expectSerialResult(serial, dir);
 }
 
 // The pid of the sphFlow process of rank `rank` running on `caseDir` (Open MPI's environment says the
