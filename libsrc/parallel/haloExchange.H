@@ -54,6 +54,13 @@ public:
     const std::vector<std::uint8_t>& halo() const { return halo_; }
     std::size_t ownedCount() const { return local_.size() - haloCount_; }
     std::size_t haloCount() const { return haloCount_; }
+    // The owned particles this process sends at each refresh (to every other process together).
+    std::size_t sentPerRefresh() const
+    {
+        std::size_t n = 0;
+        for (const auto& s : sendIndex_) n += s.size();
+        return n;
+    }
     // The local particles as the solver's fluid set (positions, U, rho, m, id).
     ParticleSet localSet() const;
 

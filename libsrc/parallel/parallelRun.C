@@ -4,6 +4,7 @@
 #include "timeFolders.H"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <sstream>
 
@@ -11,6 +12,14 @@ namespace sph
 {
 
 namespace fs = std::filesystem;
+
+namespace
+{
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+} // namespace
 
 template<int D>
 ParallelRun<D>::ParallelRun(const Communicator& comm, const fs::path& caseDir, const Tank& tank)
@@ -150,8 +159,13 @@ std::unique_ptr<FlowSolver<D>> ParallelRun<D>::build(const FlowSettings& setting
     auto solver = std::make_unique<Solver>(settings, halo_->localSet());
     if (settings.schemes.walls.model == WallCondition::Model::fixedParticles) solver->setWallParticles(walls_);
     solver->setHalo(halo_->halo());
-    HaloExchange<D>* halo = halo_.get();
-    solver->setStageExchange([halo](typename Solver::State& s) { halo->refreshHalo(s); });
+    solver->setStageExchange([this](typename Solver::State& s) {
+        const auto start = std::chrono::steady_clock::now();
+        halo_->refreshHalo(s);
+        exchangeSeconds_ += secondsSince(start);
+        ++exchanges_;
+        bytesSent_ += static_cast<double>(halo_->sentPerRefresh()) * (2 * D + 1) * sizeof(double);
+    });
     const Communicator* comm = &comm_;
     solver->setStageInfoReduction([comm](typename Solver::StageInfo& info) {
         double v[4] = {info.maxAcceleration, info.maxNuT, info.maxNuDelta, info.maxWallApproach};
@@ -178,6 +192,7 @@ void ParallelRun<D>::beforeStep(std::unique_ptr<Solver>& solver, double t)
     }
     // The next step may move a particle twice as far as the last did.
     if (moved + 2 * stepMotion <= skin / 2) return;
+    const auto start = std::chrono::steady_clock::now();
     auto owned = halo_->owned(solver->state(), solver->mass(), solver->ids());
     ++redistributions_;
     if (halo_->imbalance() > maxImbalance_)
@@ -193,6 +208,26 @@ void ParallelRun<D>::beforeStep(std::unique_ptr<Solver>& solver, double t)
     solver->works() = works;
     solver->setTimeStepControls(controls);
     solver->setRecordWallForces(record);
+    redistributeSeconds_ += secondsSince(start);
+}
+
+template<int D>
+std::string ParallelRun<D>::summary() const
+{
+    const long owned = static_cast<long>(halo_->ownedCount()), halo = static_cast<long>(halo_->haloCount());
+    const long ownedSum = comm_.sumAll(owned), haloSum = comm_.sumAll(halo);
+    double largest[2] = {static_cast<double>(owned), static_cast<double>(halo)};
+    comm_.maxAll(largest, 2);
+    std::ostringstream os;
+    os.precision(4);
+    const double mean = static_cast<double>(ownedSum) / comm_.size();
+    os << "particles per process: owned " << mean << " on average, " << largest[0] << " at most (imbalance "
+       << largest[0] / mean << "); halo " << static_cast<double>(haloSum) / comm_.size() << " on average, " << largest[1]
+       << " at most (halo fraction " << static_cast<double>(haloSum) / std::max(ownedSum, 1L) << ")\n"
+       << "rank 0: " << exchanges_ << " halo refreshes in " << exchangeSeconds_ << " s (" << bytesSent_ / 1e6
+       << " MB sent), " << redistributions_ << " redistributions in " << redistributeSeconds_ << " s, gathers for the "
+       << "function objects " << gatherSeconds_ << " s";
+    return os.str();
 }
 
 template<int D>
@@ -232,6 +267,13 @@ typename FlowSolver<D>::Diagnostics ParallelRun<D>::diagnostics(const Solver& so
 template<int D>
 GatheredFlowView ParallelRun<D>::gather(const Solver& solver, double t, long index) const
 {
+    const auto start = std::chrono::steady_clock::now();
+    struct Book
+    {
+        double& seconds;
+        std::chrono::steady_clock::time_point start;
+        ~Book() { seconds += secondsSince(start); }
+    } book{gatherSeconds_, start};
     GatheredFlowView v;
     const auto& s = solver.settings();
     v.t_ = t;

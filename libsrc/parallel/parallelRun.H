@@ -94,6 +94,9 @@ public:
     long redecompositions() const { return redecompositions_; }
     double imbalance() const { return halo_->imbalance(); }
     const HaloExchange<D>& halo() const { return *halo_; }
+    // The particles per process (owned: the largest over the mean; halo: the sum over the owned sum)
+    // and where the parallel run's own time went on this process. Collective.
+    std::string summary() const;
 
     // The owned particles as a set (to write processor<N>/<time>/fluid).
     ParticleSet ownedSet(const Solver& solver) const;
@@ -115,6 +118,9 @@ private:
     ParticleSet walls_;                // every process's wall particles, by id (fixedParticles)
     std::vector<vector> wallPoints_;   // their positions, for the decomposition
     long redistributions_ = 0, redecompositions_ = 0;
+    // Seconds (steady clock) in the halo refreshes, the redistributions and the gathers; bytes sent.
+    mutable double exchangeSeconds_ = 0, redistributeSeconds_ = 0, gatherSeconds_ = 0, bytesSent_ = 0;
+    long exchanges_ = 0;
 
     std::unique_ptr<Solver> build(const FlowSettings& settings, std::vector<typename HaloExchange<D>::Particle> owned);
 };

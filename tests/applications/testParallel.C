@@ -63,14 +63,14 @@ fs::path tutorialCase(const std::string& tutorial, const std::string& test,
 }
 
 // A copy of the case's start (system, constant, 0) decomposed into n subdomains.
-fs::path decomposedCopy(const fs::path& serial, const std::string& name, int n, const std::string& extra = "")
+fs::path decomposedCopy(const fs::path& serial, const std::string& name, int n, const std::string& extra = "method bisection;\n")
 {
     const fs::path dir = serial.string() + "_" + name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     for (const char* sub : {"system", "constant", "0"}) fs::copy(serial / sub, dir / sub, fs::copy_options::recursive);
     sph::testing::writeDictionary(dir / "system/decomposeParDict",
-                                  "numberOfSubdomains " + std::to_string(n) + ";\nmethod bisection;\n" + extra);
+                                  "numberOfSubdomains " + std::to_string(n) + ";\n" + extra);
     run(app("sphDecompose", dir), dir / "log.sphDecompose");
     return dir;
 }
@@ -173,16 +173,24 @@ int redecompositions(const fs::path& log)
 #define SKIP_WITHOUT_MPI()                                                                                         \
     if (mpiexec.empty()) GTEST_SKIP() << "this build has no MPI (SLOSHSPH_MPI): sphFlow -parallel is not built"
 
+// The case decomposed into n subdomains (decomposeParDict's `method` and more in `dict`), run on n
+// processes, against its serial run; the parallel case's folder.
+fs::path expectParallelAsSerial(const fs::path& serial, int n, const std::string& name = "",
+                                const std::string& dict = "method bisection;\n")
+{
+    const fs::path dir = decomposedCopy(serial, name.empty() ? "np" + std::to_string(n) : name, n, dict);
+    run(mpirun(n) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
+    expectSerialResult(serial, dir);
+    return dir;
+}
+
+void runSerial(const fs::path& serial) { run(app("sphFlow", serial), serial / "log.sphFlow"); }
+
 // serial run, then 1, 2 and 3 processes
 void expectSameOnOneToThreeProcesses(const fs::path& serial)
 {
-    run(app("sphFlow", serial), serial / "log.sphFlow");
-    for (int n = 1; n <= 3; ++n)
-    {
-        const fs::path dir = decomposedCopy(serial, "np" + std::to_string(n), n);
-        run(mpirun(n) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
-        expectSerialResult(serial, dir);
-    }
+    runSerial(serial);
+    for (int n = 1; n <= 3; ++n) expectParallelAsSerial(serial, n);
 }
 
 TEST(SphFlowParallel, HydrostaticTankAsSerialOnOneToThreeProcesses)
@@ -209,10 +217,8 @@ TEST(SphFlowParallel, CircularTankWithWallParticlesAsSerialOnTwoProcesses)
     // extrapolated from owned and halo fluid alike. -test's spacing, 0.1 s (151 steps).
     const fs::path serial = tutorialCase("circularTankSloshing", "circular", {{{"system/controlDict", "endTime", "0.1"}}},
                                          "system/blockParticlesDict.test");
-    run(app("sphFlow", serial), serial / "log.sphFlow");
-    const fs::path dir = decomposedCopy(serial, "np2", 2);
-    run(mpirun(2) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
-    expectSerialResult(serial, dir);
+    runSerial(serial);
+    expectParallelAsSerial(serial, 2);
 }
 
 // The dam break's water crosses the subdomains: particles migrate (the log counts the
@@ -222,19 +228,15 @@ TEST(SphFlowParallel, DamBreakMigratesAndRebalancesAsSerial)
     SKIP_WITHOUT_MPI();
     const fs::path serial = tutorialCase("damBreak", "damBreak", {{{"system/caseParameters", "dx", "0.0175"}},
                                                                   {{"system/caseParameters", "endTime", "0.525"}}});
-    run(app("sphFlow", serial), serial / "log.sphFlow");
+    runSerial(serial);
     for (int n = 1; n <= 3; ++n)
     {
-        const fs::path dir = decomposedCopy(serial, "np" + std::to_string(n), n);
-        run(mpirun(n) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
-        expectSerialResult(serial, dir);
+        const fs::path dir = expectParallelAsSerial(serial, n);
         // Measured: 3 re-decompositions on 3 processes at the default 1.2 (the water runs to one side).
         if (n == 3) EXPECT_GE(redecompositions(dir / "log.sphFlow"), 1) << readFile(dir / "log.sphFlow");
     }
-    const fs::path fixed = decomposedCopy(serial, "np3fixed", 3, "maxImbalance 1000;\n");
-    run(mpirun(3) + app("sphFlow", fixed) + "-parallel", fixed / "log.sphFlow");
+    const fs::path fixed = expectParallelAsSerial(serial, 3, "np3fixed", "method bisection;\nmaxImbalance 1000;\n");
     EXPECT_EQ(redecompositions(fixed / "log.sphFlow"), 0);
-    expectSerialResult(serial, fixed);
 }
 
 // A case of the test's own: a water column in a box, `boundary` its sides, `zMax` 0 for 2D.
@@ -266,10 +268,8 @@ TEST(SphFlowParallel, PeriodicColumnAsSerialOnThreeProcesses)
 {
     SKIP_WITHOUT_MPI();
     const fs::path serial = columnCase("periodic", "xMin periodic; xMax periodic; yMin wall; yMax wall;", 0, 0.1);
-    run(app("sphFlow", serial), serial / "log.sphFlow");
-    const fs::path dir = decomposedCopy(serial, "np3", 3);
-    run(mpirun(3) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
-    expectSerialResult(serial, dir);
+    runSerial(serial);
+    expectParallelAsSerial(serial, 3);
 }
 
 // In 3D (FlowSolver<3>), hierarchical subdomains (2 2 1), the column collapsing into all four.
@@ -277,13 +277,8 @@ TEST(SphFlowParallel, Column3DAsSerialOnFourProcesses)
 {
     SKIP_WITHOUT_MPI();
     const fs::path serial = columnCase("column3D", "xMin wall; xMax wall; yMin wall; yMax wall; zMin wall; zMax wall;", 0.02, 0.03);
-    run(app("sphFlow", serial), serial / "log.sphFlow");
-    const fs::path dir = decomposedCopy(serial, "np4", 4);
-    sph::testing::writeDictionary(dir / "system/decomposeParDict",
-                                  "numberOfSubdomains 4;\nmethod hierarchical;\nhierarchicalCoeffs { n (2 2 1); }\n");
-    run(app("sphDecompose", dir) + "-force", dir / "log.sphDecompose");
-    run(mpirun(4) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow");
-    expectSerialResult(serial, dir);
+    runSerial(serial);
+    expectParallelAsSerial(serial, 4, "", "method hierarchical;\nhierarchicalCoeffs { n (2 2 1); }\n");
 }
 
 // The pid of the sphFlow process of rank `rank` running on `caseDir` (Open MPI's environment says the
@@ -307,7 +302,7 @@ TEST(SphFlowParallel, KilledProcessStopsTheJobNamingItsRankAndTheRunRestarts)
     SKIP_WITHOUT_MPI();
     const fs::path serial = tutorialCase("damBreak", "kill", {{{"system/caseParameters", "dx", "0.0175"}},
                                                               {{"system/caseParameters", "endTime", "0.525"}}});
-    run(app("sphFlow", serial), serial / "log.sphFlow");
+    runSerial(serial);
     const fs::path dir = decomposedCopy(serial, "np2", 2);
     const fs::path log = dir / "log.sphFlow";
     const std::string command = mpirun(2) + app("sphFlow", dir) + "-parallel > '" + log.string() + "' 2>&1; echo $? > '" +

@@ -94,8 +94,7 @@ public:
             // Every processor's uniform/time holds the whole run's works: rank 0 carries them on.
             if (par_->comm().master()) solver_->works() = start_.works;
             particles_ = par_->comm().sumAll(static_cast<long>(par_->halo().ownedCount()));
-            std::cout << "Parallel: " << par_->comm().size() << " processes, halo " << par_->halo().haloCount()
-                      << " particles on rank 0 (owned " << par_->halo().ownedCount() << ")\n";
+            std::cout << "Parallel: " << par_->comm().size() << " processes; " << par_->summary() << "\n";
         }
         else
 #endif
@@ -280,7 +279,7 @@ public:
         if (par_)
             std::cout << "Parallel: " << par_->comm().size() << " processes, the particles redistributed "
                       << par_->redistributions() << " times (re-decomposed " << par_->redecompositions()
-                      << "), imbalance now " << par_->imbalance() << "; the phases below are the last distribution's\n";
+                      << "); " << par_->summary() << "\n(the phases below are the last distribution's)\n";
 #endif
         writePhaseTable(std::cout, solver_->phaseTimes(),
                         {{"function objects", functionObjectSeconds_}, {"writing", writeSeconds_}}, elapsed);
