@@ -86,9 +86,9 @@ public:
     // from them (the works, controls and wall-force recording kept). Collective. FlowFailure when a
     // particle moved more than skin/2 (a step moved it further than the halo allows).
     void beforeStep(std::unique_ptr<Solver>& solver, double t);
-    // The halo's skin, in h: the motion between two distributions is up to half of it. Measured on
-    // the dam break of tutorials/damBreak -test (2.2 m/s, 4.4 mm a step, h = 35 mm): 0.5 h redistributes
-    // before every step, 1 h every second or third.
+    // The halo's skin, in h: the motion between two distributions is up to half of it. The dam break of
+    // tutorials/damBreak -test (2.2 m/s, 4.4 mm a step, h = 35 mm) redistributes 180 times in 263 steps
+    // with 1 h; with 0.5 h a step moved a particle past a quarter of it (doc/parallel.md).
     static constexpr double parallelSkinByH = 1.0;
     long redistributions() const { return redistributions_; }
     long redecompositions() const { return redecompositions_; }

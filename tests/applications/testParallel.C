@@ -196,7 +196,7 @@ void expectSameOnOneToThreeProcesses(const fs::path& serial)
 TEST(SphFlowParallel, HydrostaticTankAsSerialOnOneToThreeProcesses)
 {
     SKIP_WITHOUT_MPI();
-    // 0.2 s: 126 steps of the 1250 particles of -test
+    // 0.2 s: 127 steps of the 1250 particles of -test
     expectSameOnOneToThreeProcesses(tutorialCase("hydrostaticTank", "hydrostatic", {{{"system/controlDict", "endTime", "0.2"}}},
                                                  "system/blockParticlesDict.test"));
 }
@@ -205,7 +205,7 @@ TEST(SphFlowParallel, FlagshipAsSerialOnOneToThreeProcesses)
 {
     SKIP_WITHOUT_MPI();
     // slowdHeave -test's spacing (800 particles, deltaALESPH: shifting, free surface, deltaLES), 0.03 s:
-    // 252 steps
+    // 241 steps
     expectSameOnOneToThreeProcesses(tutorialCase("slowdHeave", "flagship", {{{"system/caseParameters", "dx", "2.5 [mm]"}},
                                                                           {{"system/caseParameters", "endTime", "0.03"}}}));
 }
