@@ -239,7 +239,9 @@ TEST(SphFlowParallel, DamBreakMigratesAndRebalancesAsSerial)
     EXPECT_EQ(redecompositions(fixed / "log.sphFlow"), 0);
 }
 
-// A case of the test's own: a water column in a box, `boundary` its sides, `zMax` 0 for 2D.
+// A case of the test's own: a water column in a box, `boundary` its sides, `zMax` 0 for 2D; the
+// energy and the force on the floor (the forces function object: the wall forces of every process's
+// particles gathered, compared byte for byte with the serial run's).
 fs::path columnCase(const std::string& test, const std::string& boundary, double zMax, double endTime)
 {
     const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testParallel_" + test + "_" + std::to_string(::getpid()));
@@ -256,7 +258,8 @@ fs::path columnCase(const std::string& test, const std::string& boundary, double
     writeDictionary(dir / "system/controlDict",
                     "startFrom latestTime; endTime " + std::to_string(endTime) + "; deltaT 1e-4; writeControl adjustableRunTime; "
                     "writeInterval " + std::to_string(endTime / 2) + "; writeFormat binary;\n"
-                    "functions { energy { type energy; writeControl timeStep; writeInterval 1; } }\n");
+                    "functions { energy { type energy; writeControl timeStep; writeInterval 1; }\n"
+                    "            floor { type forces; patches (yMin); } }\n");
     run(app("blockParticles", dir), dir / "log.blockParticles");
     return dir;
 }
@@ -322,8 +325,17 @@ TEST(SphFlowParallel, KilledProcessStopsTheJobNamingItsRankAndTheRunRestarts)
     EXPECT_NE(readFile(dir / "status"), "0\n") << readFile(log);
     EXPECT_NE(readFile(log).find("rank 1"), std::string::npos) << readFile(log);
     ASSERT_FALSE(fs::exists(dir / "processor0" / latestTime(serial))) << "the job finished before the kill";
-    // The restart (startFrom latestTime: the latest time in both processor folders) ends on the serial result.
+    // As if rank 1 had died while writing its latest time: processor0 is then a time ahead, and the
+    // restart (startFrom latestTime) must take the latest time both processor folders have.
+    const std::string ahead = latestTime(dir / "processor1");
+    ASSERT_NE(ahead, "0");
+    fs::remove_all(dir / "processor1" / ahead);
+    const std::string common = latestTime(dir / "processor1");
+    ASSERT_TRUE(fs::is_directory(dir / "processor0" / ahead));
+    // The restart ends on the serial result.
     run(mpirun(2) + app("sphFlow", dir) + "-parallel", dir / "log.sphFlow.restart");
+    const std::string restartLog = readFile(dir / "log.sphFlow.restart");
+    EXPECT_NE(restartLog.find("Starting from time " + common + " "), std::string::npos) << restartLog;
     run(app("sphReconstruct", dir) + "-latestTime", dir / "log.sphReconstruct");
     const std::string t = latestTime(serial);
     for (const char* f : {"positions", "U", "rho"})

@@ -90,6 +90,8 @@ TEST_F(DecomposeParDictTest, ReadsOpenFoamSpellings)
     EXPECT_EQ(d.numberOfSubdomains, 5);
     d = read("numberOfSubdomains 5; method scotch;\n");  // what OpenFOAM users write for "balanced"
     EXPECT_EQ(d.method, DecompositionMethod::bisection);
+    EXPECT_EQ(d.maxImbalance, 1.2);  // sphFlow -parallel's default (doc/parallel.md)
+    EXPECT_EQ(read("numberOfSubdomains 2; method bisection; maxImbalance 1.5;\n").maxImbalance, 1.5);
 }
 
 TEST_F(DecomposeParDictTest, BadInputNamesFileLineAndKeyword)
@@ -123,6 +125,9 @@ TEST_F(DecomposeParDictTest, BadInputNamesFileLineAndKeyword)
     const std::string twice = error("numberOfSubdomains 2; method simple; coeffs { n (2 1 1); } simpleCoeffs { n (2 1 1); }\n");
     EXPECT_NE(twice.find("both as"), std::string::npos) << twice;
     EXPECT_NE(error("numberOfSubdomain 2; method bisection;\n").find("numberOfSubdomain"), std::string::npos);
+    // The largest over the mean is never below 1: 0.8 would re-decompose at every chance.
+    const std::string imbalance = error("numberOfSubdomains 2; method bisection;\nmaxImbalance 0.8;\n");
+    EXPECT_NE(imbalance.find(file_.string() + " at line 3, keyword 'maxImbalance'"), std::string::npos) << imbalance;
 }
 
 // A 40 x 20 lattice cut (2 2 1): every plane falls in a gap of the lattice, so the counts are exact
