@@ -7,6 +7,20 @@
 namespace sph
 {
 
+// The solver's last step as a function object sees it (SolverFlowView, and a parallel run's gathered view).
+template<int D>
+TimeStepRecord lastTimeStep(const FlowSolver<D>& solver)
+{
+    static_assert(FlowSolver<D>::timeStepLimitCount == TimeStepRecord::count, "one column per limit");
+    TimeStepRecord r;
+    r.startTime = solver.lastStepStartTime();
+    r.deltaT = solver.lastDeltaT();
+    r.stable = solver.lastStableDeltaT();
+    r.limits = solver.lastTimeStepLimits();
+    r.binding = int(solver.lastBindingLimit());
+    return r;
+}
+
 template<int D>
 class SolverFlowView : public FlowView
 {
@@ -50,18 +64,7 @@ public:
     }
 
     bool hasTimeStep() const override { return !std::isnan(solver_.lastStepStartTime()); }
-    TimeStepRecord timeStep() const override
-    {
-        using Solver = FlowSolver<D>;
-        static_assert(Solver::timeStepLimitCount == TimeStepRecord::count, "one column per limit");
-        TimeStepRecord r;
-        r.startTime = solver_.lastStepStartTime();
-        r.deltaT = solver_.lastDeltaT();
-        r.stable = solver_.lastStableDeltaT();
-        r.limits = solver_.lastTimeStepLimits();
-        r.binding = int(solver_.lastBindingLimit());
-        return r;
-    }
+    TimeStepRecord timeStep() const override { return lastTimeStep(solver_); }
 
 private:
     const FlowSolver<D>& solver_;
