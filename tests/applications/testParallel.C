@@ -240,8 +240,9 @@ TEST(SphFlowParallel, DamBreakMigratesAndRebalancesAsSerial)
 }
 
 // A case of the test's own: a water column in a box, `boundary` its sides, `zMax` 0 for 2D; the
-// energy and the force on the floor (the forces function object: the wall forces of every process's
-// particles gathered, compared byte for byte with the serial run's).
+// energy, the force on the floor and on the whole wall (the forces function object: the wall forces of
+// every process's particles gathered) and each step's limits (timeStep: rank 0's, from the reduced
+// stage maxima), compared byte for byte with the serial run's.
 fs::path columnCase(const std::string& test, const std::string& boundary, double zMax, double endTime)
 {
     const fs::path dir = fs::temp_directory_path() / ("sloshSPH_testParallel_" + test + "_" + std::to_string(::getpid()));
@@ -259,7 +260,8 @@ fs::path columnCase(const std::string& test, const std::string& boundary, double
                     "startFrom latestTime; endTime " + std::to_string(endTime) + "; deltaT 1e-4; writeControl adjustableRunTime; "
                     "writeInterval " + std::to_string(endTime / 2) + "; writeFormat binary;\n"
                     "functions { energy { type energy; writeControl timeStep; writeInterval 1; }\n"
-                    "            floor { type forces; patches (yMin); } }\n");
+                    "            floor { type forces; patches (yMin wall); }\n"
+                    "            steps { type timeStep; } }\n");
     run(app("blockParticles", dir), dir / "log.blockParticles");
     return dir;
 }
