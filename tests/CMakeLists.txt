@@ -24,6 +24,9 @@ endfunction()
 
 sloshsph_add_test_suite(testParticleFields particleFields particleFields ZLIB::ZLIB)  # zlib: the tests write .gz files
 sloshsph_add_test_suite(testModels models sphModels)
+# The benchmarks' Morton order (tests/benchmarks/mortonOrder.H, not part of the solver) is tested here.
+target_sources(testModels PRIVATE ${sloshSPH_SOURCE_DIR}/tests/benchmarks/mortonOrder.C)
+target_include_directories(testModels PRIVATE ${sloshSPH_SOURCE_DIR}/tests/benchmarks)
 sloshsph_add_test_suite(testPostProcessing postProcessing sphPostProcessing sphPostProcessingVTK)
 sloshsph_add_test_suite(testApplications applications particleFields sphModels sphPostProcessing caseCheck ZLIB::ZLIB)  # zlib: particlesToPNG's test decodes PNGs
 sloshsph_add_test_suite(testSolver solver sphModels sphPostProcessing)

@@ -3,7 +3,8 @@
 # Results and the command that made them: tests/benchmarks/README.md.
 find_package(benchmark REQUIRED)
 
-add_executable(sphBenchmarks ${CMAKE_CURRENT_SOURCE_DIR}/rhsBenchmark.C)
+# mortonOrder.C: the particle order the Order/ benchmarks compare (measured, not used by the solver).
+add_executable(sphBenchmarks ${CMAKE_CURRENT_SOURCE_DIR}/rhsBenchmark.C ${CMAKE_CURRENT_SOURCE_DIR}/mortonOrder.C)
 # The solver tests' helpers (presets plus overrides, lattice particle sets) build the cases.
 target_include_directories(sphBenchmarks PRIVATE ${sloshSPH_SOURCE_DIR}/tests/solver)
 target_link_libraries(sphBenchmarks PRIVATE sphModels benchmark::benchmark)
