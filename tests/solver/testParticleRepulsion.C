@@ -1,6 +1,7 @@
 // The particle repulsion (terms/particleRepulsion.H): a central pair force from the potential
-// mu k (R - r)^2 between fluid particles closer than R, the term that holds deltaALESPH's surface pairs
-// apart where every grad W force fades (doc/robustness.md, "The particle repulsion").
+// mu k s^2 (law linear) or 2/3 mu k s^3 / R (law quadratic, deltaALESPH's), s = R - r, between fluid
+// particles closer than R, the term that holds deltaALESPH's surface pairs apart where every grad W
+// force fades (doc/robustness.md, "The particle repulsion", "The quadratic law").
 #include "energyFunctionObject.H"
 #include "solverTestCases.H"
 
@@ -16,7 +17,8 @@ using namespace sph;
 using namespace sph::testing;
 
 constexpr double rho0 = 1000, c0 = 10, dx = 0.005;
-const std::string spring = "particleRepulsion { type spring; range 0.5; frequency 1; pairs all; }";
+const std::string spring = "particleRepulsion { type spring; law linear; range 0.5; frequency 1; pairs all; }";
+const std::string quadraticSpring = "particleRepulsion { type spring; law quadratic; range 0.5; frequency 1; pairs all; }";
 
 // Two particles in the middle of a 0.2 x 0.2 m tank (their ghosts beyond the kernel's support), at
 // x0 -+ d/2 along the unit vector e, with masses m1 and m2, velocities -+ v e; no gravity.
@@ -38,7 +40,7 @@ struct PairForce
 {
     Eigen::Vector2d a1, a2;
 };
-PairForce repulsionOf(double d, const vector& e, double m1, double m2)
+PairForce repulsionOf(double d, const vector& e, double m1, double m2, const std::string& law = spring)
 {
     auto du = [&](const std::string& overrides) {
         FlowSolver<2> s = pairOf(overrides, d, e, m1, m2);
@@ -47,7 +49,7 @@ PairForce repulsionOf(double d, const vector& e, double m1, double m2)
         s.evaluate(s.state(), 0, out, info);
         return out.du;
     };
-    const auto with = du(spring), without = du("");
+    const auto with = du(law), without = du("");
     return PairForce{with[0] - without[0], with[1] - without[1]};
 }
 
@@ -70,6 +72,65 @@ TEST(ParticleRepulsion, APairCloserThanItsRangeIsPushedApartAlongItsLineWithEqua
     EXPECT_NEAR((m1 * f.a1).norm(), 2 * mu * k * (R - r), 1e-9 * 2 * mu * k * (R - r));
 }
 
+// The quadratic law: the same line and symmetry, |F| = 2 mu k (R - r)^2 / R, which is the linear
+// law's at r = 0 and weaker everywhere else; and each law's force is minus the slope of its potential.
+TEST(ParticleRepulsion, TheQuadraticLawPushesWithTheSquareOfTheDepthAndIsTheSlopeOfItsPotential)
+{
+    const Eigen::Vector2d e = Eigen::Vector2d(3, 4).normalized();
+    const double m1 = rho0 * dx * dx, m2 = 1.7 * m1, R = 0.5 * dx;
+    const double k = std::pow(c0 / (2 * dx), 2), mu = m1 * m2 / (m1 + m2);
+    for (const double r : {0.1 * dx, 0.3 * dx, 0.45 * dx})
+    {
+        const PairForce f = repulsionOf(r, vector(e[0], e[1], 0), m1, m2, quadraticSpring);
+        EXPECT_LT(f.a1.dot(e), 0);
+        EXPECT_LT((m1 * f.a1 + m2 * f.a2).norm(), 1e-10 * (m1 * f.a1).norm());
+        const double expected = 2 * mu * k * (R - r) * (R - r) / R;
+        EXPECT_NEAR((m1 * f.a1).norm(), expected, 1e-9 * expected) << "r = " << r / dx << " dx";
+        // Weaker than the linear law inside the range (by the factor (R - r)/R).
+        EXPECT_LT((m1 * f.a1).norm(), 2 * mu * k * (R - r));
+    }
+    // -dPhi/dr by a central difference equals the law's force, for both laws: WN_repulsion books the
+    // work of a potential force, so a law and its potential that disagree would leave the budget open.
+    // The difference's error is d^2/(3 s^2) relative for the cubic potential (1.3e-8 at the smallest
+    // depth s = 0.05 dx with d = 1e-5 dx; 0 for the linear law's quadratic one): bound 1e-6.
+    ParticleRepulsion t;
+    t.on = true;
+    t.rangeByDx = 0.5;
+    t.frequency = 1;
+    for (const auto law : {ParticleRepulsion::Law::linear, ParticleRepulsion::Law::quadratic})
+    {
+        t.law = law;
+        const ParticleRepulsionLaw<2> L(t, dx, 2 * dx, c0, 1, 0.5);
+        for (const double r : {0.1 * dx, 0.3 * dx, 0.45 * dx})
+        {
+            const double d = 1e-5 * dx;
+            const double slope = (L.potential(r + d, m1, m2) - L.potential(r - d, m1, m2)) / (2 * d);
+            const Eigen::Vector2d a = L.acceleration(Eigen::Vector2d(r, 0), r * r, m1, m2);
+            EXPECT_NEAR(m1 * a[0], -slope, 1e-6 * std::abs(slope));
+        }
+        EXPECT_EQ(L.potential(R, m1, m2), 0.0);
+    }
+}
+
+// The contact limit follows the depth for the quadratic law: a pair at rest just inside the range
+// (0.69 dx of 0.7) does not hold the step, where the linear law's constant stiffness holds it to
+// 1/sqrt(2k) = h/(sqrt(2) c0), under the acoustic step h/c0.
+TEST(ParticleRepulsion, AQuadraticPairThatGrazesTheRangeDoesNotHoldTheStep)
+{
+    const vector e(1, 0, 0);
+    const double m = rho0 * dx * dx, h = 2 * dx;
+    auto firstStep = [&](const std::string& overrides) {
+        FlowSolver<2> s = pairOf(overrides, 0.69 * dx, e, m, m);
+        return s.step(0, 1);
+    };
+    const double without = firstStep(""),
+                 linear = firstStep("particleRepulsion { type spring; law linear; range 0.7; frequency 1; }"),
+                 quadratic = firstStep("particleRepulsion { type spring; law quadratic; range 0.7; frequency 1; }");
+    EXPECT_EQ(quadratic, without);
+    EXPECT_LE(linear, h / (std::sqrt(2.0) * c0) * (1 + 1e-12));
+    EXPECT_LT(linear, 0.9 * without);
+}
+
 TEST(ParticleRepulsion, IsExactlyZeroBeyondItsRange)
 {
     // At 0.51 dx (range 0.5 dx) the accelerations are bit for bit those without the term.
@@ -83,9 +144,9 @@ TEST(ParticleRepulsion, IsExactlyZeroBeyondItsRange)
     EXPECT_LT(g.a2[0], std::pow(c0 / (2 * dx), 2) * 1e-4 * dx * (1 + 1e-6));
 }
 
-// A deltaALESPH tank at rest on a lattice (every pair at dx or more): with the term on, off or absent,
-// the run is the same bit for bit, step count and works included; the term costs nothing where it does
-// not act.
+// A deltaALESPH tank at rest on a lattice (every pair at dx or more): with the term off, the preset's
+// (quadratic, 0.7 dx) or the linear law at 0.5 dx, the run is the same bit for bit, step count and works
+// included; the term costs nothing where it does not act.
 TEST(ParticleRepulsion, OnALatticeBeyondItsRangeOrSwitchedOffTheRunIsBitForBitTheSame)
 {
     const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
@@ -98,9 +159,9 @@ TEST(ParticleRepulsion, OnALatticeBeyondItsRangeOrSwitchedOffTheRunIsBitForBitTh
         for (int n = 0; n < 30; ++n) t += s.step(t, 1);
         return std::make_pair(s.state(), s.works());
     };
-    const auto absent = run(""), none = run("particleRepulsion { type none; }"),
-               on = run("particleRepulsion { type spring; range 0.5; frequency 1; pairs all; }");
-    for (const auto* r : {&none, &on})
+    const auto absent = run("particleRepulsion { type none; }"), preset = run(""),
+               on = run("particleRepulsion { type spring; law linear; range 0.5; frequency 1; pairs all; }");
+    for (const auto* r : {&preset, &on})
     {
         EXPECT_EQ(r->first.x, absent.first.x);
         EXPECT_EQ(r->first.u, absent.first.u);
@@ -112,18 +173,20 @@ TEST(ParticleRepulsion, OnALatticeBeyondItsRangeOrSwitchedOffTheRunIsBitForBitTh
 // Two lone particles thrown at each other at 1 m/s each (closing at 2 m/s, under the barrier's
 // sqrt(2) omega R = 3.5 m/s): the repulsion stops them and sends them back. The budget closes with its
 // channel, momentum is kept, and while the pair is in the range the step is at most 1/Omega.
-TEST(ParticleRepulsion, ACollidingPairBouncesAndTheBudgetClosesWithItsChannel)
+void collidingPair(const std::string& law, bool quadratic)
 {
     const vector e(1, 0, 0);
     const double m = rho0 * dx * dx, v = 1;
-    FlowSolver<2> s = pairOf(spring, 1.5 * dx, e, m, m, v);
+    FlowSolver<2> s = pairOf(law, 1.5 * dx, e, m, m, v);
     auto energy = [&] {
         const auto E = s.energies();
         return EnergyState{E.EK, E.EP, E.EC};
     };
     const EnergyState E0 = energy();
     const double EK0 = m * v * v;
-    const double k = std::pow(c0 / (2 * dx), 2), R = 0.5 * dx, Omega = std::sqrt(2 * k);
+    const double k = std::pow(c0 / (2 * dx), 2), R = 0.5 * dx;
+    // The contact's stiffness at the step's start: 2k (linear), 4 k (R - r)/R (quadratic).
+    auto Omega = [&](double r) { return std::sqrt(quadratic ? 4 * k * (R - r) / R : 2 * k); };
     double t = 0, maxResidual = 0, maxRepulsionWork = 0, nearest = HUGE_VAL;
     long stepsInRange = 0, stepsOverLimit = 0;
     const double endTime = 0.006;  // the pair meets at about 0.0025 s and is apart again by 0.004 s
@@ -135,7 +198,7 @@ TEST(ParticleRepulsion, ACollidingPairBouncesAndTheBudgetClosesWithItsChannel)
         if (r < R)
         {
             ++stepsInRange;
-            if (s.lastDeltaT() > (1 / Omega) * (1 + 1e-9)) ++stepsOverLimit;
+            if (s.lastDeltaT() > (1 / Omega(r)) * (1 + 1e-9)) ++stepsOverLimit;
         }
         maxResidual = std::max(maxResidual, std::abs(EnergyFunctionObject::residual(energy(), E0, s.works())));
         maxRepulsionWork = std::max(maxRepulsionWork, std::abs(s.works()[int(Channel::repulsion)]));
@@ -157,6 +220,17 @@ TEST(ParticleRepulsion, ACollidingPairBouncesAndTheBudgetClosesWithItsChannel)
     // (Omega dt)^6/144 ~ 0.7 % of the contact's energy per step at most, as the wall repulsion's
     // (testWallRepulsion.C); bound 2 % of the kinetic energy.
     EXPECT_LT(maxResidual, 0.02 * EK0);
+}
+
+TEST(ParticleRepulsion, ACollidingPairBouncesAndTheBudgetClosesWithItsChannel)
+{
+    collidingPair(spring, false);
+}
+
+TEST(ParticleRepulsion, ACollidingPairBouncesOffTheQuadraticLawAndTheBudgetClosesWithItsChannel)
+{
+    // Its barrier 2/3 mu k R^2 stops a closing speed of sqrt(4/3) omega R = 2.9 m/s, over the 2 m/s.
+    collidingPair(quadraticSpring, true);
 }
 
 // pairs nearSurface acts only where either particle is a surface or band particle: two interior
@@ -215,6 +289,7 @@ TEST(ParticleRepulsion, BadKeywordsAreErrorsNamingThem)
     EXPECT_NE(message("standardSPH", "particleRepulsion { type spring; frequency -1; }").find("frequency"), std::string::npos);
     EXPECT_NE(message("standardSPH", "particleRepulsion { type spring; pairs some; }").find("pairs"), std::string::npos);
     EXPECT_NE(message("standardSPH", "particleRepulsion { type spring; rnage 0.5; }").find("rnage"), std::string::npos);
+    EXPECT_NE(message("standardSPH", "particleRepulsion { type spring; law cubic; }").find("law"), std::string::npos);
     // nearSurface needs the free-surface flags standardSPH does not compute.
     EXPECT_NE(message("standardSPH", "particleRepulsion { type spring; pairs nearSurface; }").find("freeSurface"), std::string::npos);
     EXPECT_EQ(message("standardSPH", "particleRepulsion { type spring; }"), "accepted");

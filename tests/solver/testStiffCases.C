@@ -297,10 +297,8 @@ std::string aleSchemes(double Uref)
     // (e.g. "maxShift 2;"); SLOSHSPH_STIFF_SCHEMES, sphSchemes entries added (e.g. "walls { repulsion off; }").
     const char* shifting = std::getenv("SLOSHSPH_STIFF_SHIFTING");
     const char* schemes = std::getenv("SLOSHSPH_STIFF_SCHEMES");
-    // The particle repulsion is the matrix's, not the preset's (doc/robustness.md, "The particle repulsion":
-    // on in the preset it cost the dam break 50 % more steps and 40 % of its pressure L1).
+    // The preset as it is, its particle repulsion included (doc/robustness.md, "The quadratic law").
     return presetText("deltaALESPH", "particleShifting { Uref " + std::to_string(Uref) + "; " + (shifting ? shifting : "") + " } "
-                                         + "particleRepulsion { type spring; range 0.6; frequency 1; pairs all; } "
                                          + (schemes ? schemes : ""));
 }
 
@@ -316,11 +314,11 @@ TEST(StiffCase, Heave10g)
     expectSound(r, endTime, 1e-3);
     EXPECT_LT(r.pMin, -1000);  // the tension is really there (about rho0 (4.5 g) H = 2.2 kPa at 0.07 s)
 
-    // standardSPH at 10 g and H/dx = 10 is printed, not asserted: to t = 0.1 s it pairs only 2 % of
-    // its particles (measured), under the 10 % that names a broken lattice; it is not caught here
-    // (doc/robustness.md). 20 g below is where the indicator names its failure.
+    // standardSPH through the whole downward stage (cos(omega t) < 0 up to t = 3/24 s = 0.125 s): its
+    // lattice breaks late in it. Measured paired shares: 2 % at 0.1 s (under the solver's 5 % warning,
+    // which is why a run to 0.1 s did not name it), 24 % at 0.11 s, 33 % at 0.125 s (doc/robustness.md).
     FlowSolver<2> standard = heave<2>(a0, presetText("standardSPH"));
-    run(standard, 0.1, "heave 10 g standardSPH");
+    expectFailureNamed(run(standard, 0.125, "heave 10 g standardSPH"));
 }
 
 TEST(StiffCase, Heave20g)

@@ -806,11 +806,11 @@ void FlowSolver<D>::updateSourceAuxiliaries(const State& s, double t)
 
 // ---------------------------------------------------------------------------------------------------
 // One pair of the particle repulsion (terms/particleRepulsion.H) for target i: its acceleration where
-// the pair is in the range (and, with `pairs nearSurface`, either particle is a surface or band one), the
-// pairs in range, and the pair's closing speed for the step's particleRepulsion limit.
+// the pair is in the range (and, with `pairs nearSurface`, either particle is a surface or band one), its
+// share of the contact stiffness Omega^2, and the pair's closing speed for the step's particleRepulsion limit.
 template<int D>
 void FlowSolver<D>::repelPair(const ParticleRepulsionLaw<D>& law, const PairTarget<D>& t, const PairGeometry<D>& g,
-                              bool shift, bool fsOn, double range2, Vec& acc, int& inRange,
+                              bool shift, bool fsOn, double range2, Vec& acc, double& omega2,
                               double& maxApproach) const
 {
     const std::size_t pj = static_cast<std::size_t>(parent_[g.j]);  // an image's own fluid particle
@@ -820,7 +820,7 @@ void FlowSolver<D>::repelPair(const ParticleRepulsionLaw<D>& law, const PairTarg
     maxApproach = std::max(maxApproach, law.approachSpeed(r, -g.xij.dot(vij) / r));
     if (g.r2 >= range2) return;
     acc += law.acceleration(g.xij, g.r2, m_[t.i], m_[pj]);
-    ++inRange;
+    omega2 += law.contactStiffness(r);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -923,7 +923,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             // One pass over the neighbours: each pair's geometry once, every active term's contribution.
             const Vec xi = s.x[i];
             Vec repulsionAcc = Vec::Zero();
-            int pairsInRange = 0;
+            double pairOmega2 = 0;
             forEachNeighbour(i, [&](std::size_t j) {
                 const Vec xij = xi - xs_[j];
                 const double r2 = xij.squaredNorm();
@@ -931,7 +931,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
                 forAllTerms([&](const auto& term, TermSums<D>& sum, double&, Vec&) { term.pair(sources, target, pair, sum); });
                 if constexpr (repelPairs)
                     if (!pair.ghost && r2 < pairCheck2 && r2 > 0)
-                        repelPair(pairRepulsion, target, pair, shift, fsOn, pairRange2, repulsionAcc, pairsInRange, cs.maxPairApproach);
+                        repelPair(pairRepulsion, target, pair, shift, fsOn, pairRange2, repulsionAcc, pairOmega2, cs.maxPairApproach);
                 if (record && pair.ghost)
                 {
                     // The force on the wall is minus the ghost pair's force on the fluid particle.
@@ -982,7 +982,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             {
                 acc += repulsionAcc;
                 P[int(Channel::repulsion)] += mi * target.u.dot(repulsionAcc);
-                cs.maxPairApproach = std::max(cs.maxPairApproach, pairRepulsion.contactSpeed(pairsInRange));
+                cs.maxPairApproach = std::max(cs.maxPairApproach, pairRepulsion.contactSpeed(pairOmega2));
             }
             acc += f;
             out.du[i] = acc;

@@ -377,7 +377,7 @@ private:
     void updateSourceAuxiliaries(const State& s, double t);
     void forcePass(const State& s, double t, Derivative& out, StageInfo& info);
     void repelPair(const ParticleRepulsionLaw<D>& law, const PairTarget<D>& t, const PairGeometry<D>& g, bool shift,
-                   bool fsOn, double range2, Vec& acc, int& inRange, double& maxApproach) const;
+                   bool fsOn, double range2, Vec& acc, double& omega2, double& maxApproach) const;
     void checkState(const State& s, double t) const;
     void wrapPeriodic(State& s) const;
     ChannelArray reflectAtWalls(State& s, double t);

@@ -1,25 +1,29 @@
 // sloshSPH: a short-range repulsion between fluid particles (sphSchemes/particleRepulsion; issue 10,
 // doc/robustness.md "The particle repulsion").
 //
-//   particleRepulsion { type none; }                               // the default: no term, no cost
-//   particleRepulsion { type spring; range 0.6; frequency 1; pairs all; }    // deltaALESPH's (the defaults)
+//   particleRepulsion { type none; }        // the default of every preset but deltaALESPH: no term, no cost
+//   particleRepulsion { type spring; law quadratic; range 0.7; frequency 1.2; pairs all; }   // deltaALESPH's (the defaults)
 //
 // Why: deltaALESPH pairs particles at the free surface and in its band, where the tensile control is off
 // and the shifting tangential. Every push between two particles that comes from grad W (the pressure
 // force, the TIC, the delta+ shifting) fades as they close, since grad W vanishes as r -> 0
 // (doc/robustness.md, "The two candidates tried"). This force grows as r falls.
 //
-// The pair potential (a penalty potential as Monaghan's 1994 boundary force, but harmonic, so that its
-// stiffness is bounded and a step can resolve it, as the wall repulsion, boundaries/wallRepulsion.H):
+// The pair potential (a penalty potential as Monaghan's 1994 boundary force, but polynomial, so that its
+// stiffness is bounded and a step can resolve it, as the wall repulsion, boundaries/wallRepulsion.H),
+// with the depth s = R - r, mu_ij = m_i m_j / (m_i + m_j), k = omega^2, omega = frequency c0 / h,
+// R = range dx, for r < R (0 beyond):
 //
-//   Phi_ij = mu_ij k (R - r)^2  for r < R, 0 beyond,   mu_ij = m_i m_j / (m_i + m_j),  k = omega^2,
-//   omega = frequency c0 / h,  R = range dx,
+//   law linear:     Phi_ij = mu_ij k s^2,            force 2 mu_ij k s          (a harmonic spring)
+//   law quadratic:  Phi_ij = 2/3 mu_ij k s^3 / R,    force 2 mu_ij k s^2 / R    (equal to it at r = 0)
 //
-// zero with zero slope at R, so the force is continuous. The force on i, F_ij = -dPhi/dx_i =
-// 2 mu_ij k (R - r) x_ij / r, is central and F_ji = -F_ij bit for bit (r, mu_ij and x_ji = -x_ij are
-// symmetric), so momentum is conserved. Equal masses: a_i = k (R - r) e_ij. The relative motion of one
-// pair oscillates at sqrt(2) omega, and its barrier Phi(0) = mu k R^2 stops a closing speed of
-// sqrt(2) omega R. Its power m_i u_i . a_i is booked in its own channel, WN_repulsion.
+// Both are zero with zero slope at R, so the force is continuous. The force on i, F_ij = -dPhi/dx_i, is
+// central along x_ij and F_ji = -F_ij bit for bit (r, mu_ij and x_ji = -x_ij are symmetric), so momentum
+// is conserved. The quadratic law is the default: it is weak where a flow packs particles just inside the
+// range (the dam break's impact) and as strong as the linear one where a pair has really closed, and its
+// stiffness 4 k s / R vanishes at the range, so a pair that only grazes it does not hold the step
+// (doc/robustness.md, "The quadratic law"). Its power m_i u_i . a_i is booked in its own channel,
+// WN_repulsion.
 //
 // pairs: `all`, or `nearSurface` (a pair where either particle is a free-surface or band particle, where
 // deltaALESPH's clumping is). Ghost pairs never: the wall repulsion holds particles off the mirror walls.
@@ -40,14 +44,18 @@ namespace sph
 struct ParticleRepulsion
 {
     enum class Pairs { all, nearSurface };
+    enum class Law { linear, quadratic };
     bool on = false;
-    // The defaults, measured on the long stiff matrix (doc/robustness.md, "The particle repulsion"):
-    // range 0.6 dx holds every case's nearest neighbour at 0.5 dx or more (0.5 left pairs at 0.48 dx,
-    // 0.7 doubled some residuals); frequency 1 (0.5 left pairs at 0.28 dx in the dam break, 2 took the
-    // step to a quarter of the acoustic one and the 20 g heave's residual to 5.7e-3); all pairs (the
-    // surface and band only left interior pairs after the impacts, at no saving in steps).
-    double rangeByDx = 0.6;  // R / dx
-    double frequency = 1;    // omega h / c0
+    // The defaults, measured on the long stiff matrix and the dam break (doc/robustness.md, "The
+    // quadratic law"): the quadratic law at range 0.7 dx and frequency 1.2 meets every bound of the
+    // matrix (frequency 1 left the free fall with 6 % paired; 1.4 took the 20 g heave's residual to
+    // 1.1e-3) at 4 to 6 % more steps on the dam break, where the linear law at 0.6 dx and frequency 1
+    // (the best linear one: 0.5 left pairs at 0.48 dx, 0.7 doubled residuals, frequency 0.5 left pairs
+    // at 0.28 dx) cost 50 to 68 %. All pairs: the surface and band only left interior pairs after the
+    // impacts, at no saving in steps.
+    Law law = Law::quadratic;
+    double rangeByDx = 0.7;   // R / dx
+    double frequency = 1.2;   // omega h / c0
     Pairs pairs = Pairs::all;
 
     bool enabled() const { return on; }
@@ -59,9 +67,10 @@ struct ParticleRepulsion
         t.on = d.getWordFrom("type", {"none", "spring"}) == "spring";
         if (!t.on)
         {
-            warnSwitchedOffKeywords(d, {"range", "frequency", "pairs"});
+            warnSwitchedOffKeywords(d, {"law", "range", "frequency", "pairs"});
             return t;
         }
+        t.law = d.getWordFromOr("law", {"linear", "quadratic"}, "quadratic") == "linear" ? Law::linear : Law::quadratic;
         t.rangeByDx = d.getScalarOr("range", t.rangeByDx);
         if (!(t.rangeByDx > 0 && t.rangeByDx < 1))
             throw IOError(d.file(), d.entry("range").line, "range", "expected a range in dx between 0 and 1 (a lattice at dx must not feel it)");
@@ -75,7 +84,7 @@ struct ParticleRepulsion
     std::string summary() const
     {
         if (!on) return "none";
-        return "spring, range " + std::to_string(rangeByDx) + " dx, omega = " + std::to_string(frequency) + " c0/h, pairs "
+        return std::string("spring, ") + (law == Law::linear ? "linear" : "quadratic") + ", range " + std::to_string(rangeByDx) + " dx, omega = " + std::to_string(frequency) + " c0/h, pairs "
                + (pairs == Pairs::all ? "all" : "nearSurface");
     }
 };
@@ -90,9 +99,11 @@ struct ParticleRepulsionLaw
         : range(t.rangeByDx * dx),
           stiffness(std::pow(t.frequency * c0 / h, 2)),
           acousticStep(maxCFL * h / c0),
-          barrierSpeed(range * std::sqrt(2 * stiffness)),
+          // The closing speed the barrier Phi(0) stops: 1/2 mu v^2 = mu k R^2 (linear), 2/3 mu k R^2 (quadratic).
+          barrierSpeed(range * std::sqrt((t.law == ParticleRepulsion::Law::linear ? 2.0 : 4.0 / 3.0) * stiffness)),
           approachNumber(maxApproachNumber),
-          nearSurfaceOnly(t.pairs == ParticleRepulsion::Pairs::nearSurface)
+          nearSurfaceOnly(t.pairs == ParticleRepulsion::Pairs::nearSurface),
+          quadratic(t.law == ParticleRepulsion::Law::quadratic)
     {
     }
 
@@ -101,32 +112,42 @@ struct ParticleRepulsionLaw
     {
         const double r = std::sqrt(r2);
         const double mu = mi * mj / (mi + mj);
-        return ((2 * mu * stiffness * (range - r) / r) / mi) * xij;
+        const double s = range - r;
+        return ((2 * mu * stiffness * (quadratic ? s * s / range : s) / r) / mi) * xij;
     }
 
     // The pair's energy Phi_ij (for tests and the barrier).
     double potential(double r, double mi, double mj) const
     {
-        return r < range ? mi * mj / (mi + mj) * stiffness * (range - r) * (range - r) : 0.0;
+        if (!(r < range)) return 0.0;
+        const double s = range - r;
+        return mi * mj / (mi + mj) * stiffness * (quadratic ? 2 * s * s * s / (3 * range) : s * s);
     }
 
     // The step limit (the `particleRepulsion` limit, dt <= approachNumber range / maxApproach): a pair
     // that could reach the range within an acoustic step closes into it by at most approachNumber of the
     // range a step (the closing speed capped at the barrier's: a faster pair passes whatever the step);
-    // a particle with n pairs in the range holds the step to 1/Omega, Omega^2 = 2 n k, its contact
-    // resolved as the wall repulsion's is (boundaries/wallRepulsion.H).
+    // a particle whose pairs in the range have the stiffness Omega^2 (the sum of contactStiffness) holds
+    // the step to 1/Omega, its contact resolved as the wall repulsion's is (boundaries/wallRepulsion.H).
     double approachSpeed(double r, double closing) const
     {
         const double v = std::min(barrierSpeed, closing);
         return v > 0 && r - range < v * acousticStep ? v : 0.0;
     }
-    double contactSpeed(int pairsInRange) const
+    // One pair's share of Omega^2, the stiffness d(a_i - a_j)/ds of its relative motion at depth
+    // s = R - r (equal masses): 2 k for the linear law, 4 k s / R for the quadratic one, which vanishes at
+    // the range.
+    double contactStiffness(double r) const
     {
-        return pairsInRange > 0 ? approachNumber * range * std::sqrt(2 * stiffness * pairsInRange) : 0.0;
+        return quadratic ? 4 * stiffness * (range - r) / range : 2 * stiffness;
+    }
+    double contactSpeed(double omega2) const
+    {
+        return omega2 > 0 ? approachNumber * range * std::sqrt(omega2) : 0.0;
     }
 
     double range, stiffness, acousticStep, barrierSpeed, approachNumber;
-    bool nearSurfaceOnly;
+    bool nearSurfaceOnly, quadratic;
 };
 
 } // namespace sph
