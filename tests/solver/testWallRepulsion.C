@@ -34,7 +34,7 @@ struct Bounce
 // the artificial viscosity, whose own-ghost pair dissipates into its channel). In the inertial frame
 // the tank heaves (2 mm at 5 Hz, floor speed up to 63 mm/s), so the repulsion's work on the moving
 // floor must be booked as external work.
-Bounce throwAtFloor(double v0, Frame frame)
+Bounce throwAtFloor(double v0, Frame frame, const std::string& law = "quadratic")
 {
     const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
     ParticleSet fluid("fluid");
@@ -43,7 +43,8 @@ Bounce throwAtFloor(double v0, Frame frame)
     fluid.scalarField("rho").push_back(rho0);
     fluid.scalarField("m").push_back(rho0 * dx * dx);
     fluid.labelField("id").push_back(0);
-    FlowSettings settings = makeSettings(tank, presetText("standardSPH"), rho0, 1e-6, c0, vector(0, -9.81, 0));
+    FlowSettings settings =
+        makeSettings(tank, presetText("standardSPH", "walls { repulsionLaw " + law + "; }"), rho0, 1e-6, c0, vector(0, -9.81, 0));
     if (frame == Frame::inertial)
     {
         settings.motion.frame = Frame::inertial;
@@ -69,7 +70,7 @@ Bounce throwAtFloor(double v0, Frame frame)
     b.finalVy = solver.state().u[0][1] - solver.wallVelocity(t)[1];
     b.wallWork = solver.works()[int(Channel::wall)];
     b.externalWork = solver.works()[int(Channel::external)];
-    std::cout << "[v0 " << v0 << (frame == Frame::inertial ? ", inertial" : ", tank frame") << "] fix-ups " << b.fixUps
+    std::cout << "[" << law << ", v0 " << v0 << (frame == Frame::inertial ? ", inertial" : ", tank frame") << "] fix-ups " << b.fixUps
               << ", lowest " << b.minHeight << " dx, final vy " << b.finalVy << ", residual " << b.maxResidual << " of EK "
               << b.kineticEnergy << ", Wwall " << b.wallWork << ", Wext " << b.externalWork << "\n";
     return b;
@@ -81,9 +82,13 @@ class WallRepulsion : public ::testing::TestWithParam<Frame>
 
 TEST_P(WallRepulsion, ALoneParticleThrownAtTheFloorBouncesWithoutAFixUp)
 {
-    // 2.5 m/s = c0/4, the repulsion's barrier (flowSolver.H). Without the repulsion this particle crossed
-    // the floor and was put back by the fix-up (measured: 1 fix-up in either frame).
-    const Bounce b = throwAtFloor(2.5, GetParam());
+    // At each law's barrier speed (boundaries/wallRepulsion.H): c0/4 = 2.5 m/s for the linear law,
+    // sqrt(2/3) c0/4 = 2.04 m/s for the quadratic one. Without the repulsion this particle crossed the
+    // floor and was put back by the fix-up (measured: 1 fix-up in either frame).
+  for (const auto& [law, v0] : {std::pair<std::string, double>{"linear", 2.5}, {"quadratic", 2.5 * std::sqrt(2.0 / 3.0)}})
+  {
+    SCOPED_TRACE(law);
+    const Bounce b = throwAtFloor(v0, GetParam(), law);
     EXPECT_EQ(b.fixUps, 0);
     EXPECT_GT(b.minHeight, 0);
     EXPECT_GT(b.finalVy, 0);  // it bounced
@@ -94,6 +99,31 @@ TEST_P(WallRepulsion, ALoneParticleThrownAtTheFloorBouncesWithoutAFixUp)
     // the energy it holds at the deepest point, over half of it (the particle gets within 0.05 dx of
     // the floor), and an unbooked wall work 2 m v U_w, a tenth of it in the inertial frame.
     EXPECT_LT(b.maxResidual, 0.02 * b.kineticEnergy);
+  }
+}
+
+// The quadratic law's contact limit follows the depth: a particle at rest 0.24 dx from the floor (0.01 dx
+// inside the range) does not hold the step (Omega^2 = 2 k s/r_w: 1/Omega = 1.8 h/c0, over the acoustic
+// step), where the linear law's constant stiffness holds it to 1/omega = h/(2 c0).
+TEST(WallRepulsionLaw, AParticleJustInsideTheRangeHoldsTheStepOnlyWithTheLinearLaw)
+{
+    const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
+    auto firstStep = [&](const std::string& walls) {
+        ParticleSet fluid("fluid");
+        fluid.positions().push_back(vector(0.05, 0.24 * dx, 0));
+        fluid.vectorField("U").push_back(vector::Zero());
+        fluid.scalarField("rho").push_back(rho0);
+        fluid.scalarField("m").push_back(rho0 * dx * dx);
+        fluid.labelField("id").push_back(0);
+        FlowSolver<2> s(makeSettings(tank, presetText("standardSPH", walls), rho0, 1e-6, c0, vector::Zero()), fluid);
+        return s.step(0, 1);
+    };
+    const double off = firstStep("walls { repulsion off; }"), quadratic = firstStep("walls { repulsionLaw quadratic; }"),
+                 linear = firstStep("walls { repulsionLaw linear; }");
+    const double h = 2 * dx;
+    EXPECT_EQ(quadratic, off);
+    EXPECT_LE(linear, h / (2 * c0) * (1 + 1e-12));
+    EXPECT_LT(linear, 0.9 * off);
 }
 
 INSTANTIATE_TEST_SUITE_P(Frames, WallRepulsion, ::testing::Values(Frame::tank, Frame::inertial),

@@ -875,7 +875,8 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     const Vec offset = wallOffset(t);
     const bool repel = settings_.schemes.walls.model == WallCondition::Model::mirrorGhosts && settings_.schemes.walls.repulsion;
     const WallRepulsion<D> repulsion(tank.dx, h_, settings_.transport.c0, wallRepulsionRange, wallRepulsionFrequency,
-                                     settings_.timeStep.maxCFL, settings_.timeStep.maxWallApproachNumber);
+                                     settings_.timeStep.maxCFL, settings_.timeStep.maxWallApproachNumber,
+                                     settings_.schemes.walls.quadraticRepulsion);
     // The particle repulsion (terms/particleRepulsion.H): fluid pairs only (images included), never ghosts.
     const ParticleRepulsionLaw<D> pairRepulsion(sc.particleRepulsion, tank.dx, h_, settings_.transport.c0,
                                                 settings_.timeStep.maxCFL, settings_.timeStep.maxPairApproachNumber);

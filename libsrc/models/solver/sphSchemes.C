@@ -47,6 +47,7 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
                         ? WallCondition::Model::mirrorGhosts
                         : WallCondition::Model::fixedParticles;
     s.walls.repulsion = walls.getBoolOr("repulsion", true);
+    s.walls.quadraticRepulsion = walls.getWordFromOr("repulsionLaw", {"quadratic", "linear"}, "quadratic") == "quadratic";
     if (d.found("particleRepulsion")) s.particleRepulsion = ParticleRepulsion::read(d.subDict("particleRepulsion"));
     d.found("scheme");  // the preset's name, informative
     // Any other sub-dictionary whose type is a registered run-time term is one more term; built here once
@@ -133,7 +134,11 @@ std::string SphSchemes::summary() const
        << (particleShifting.enabled() ? "deltaPlus, Uref = " + std::to_string(particleShifting.Uref) : std::string("none")) << "\n"
        << "    freeSurface       " << (freeSurface.enabled() ? "marrone" : "none") << "\n"
        << "    walls             " << (walls.type == WallCondition::Type::freeSlip ? "freeSlip" : "noSlip")
-       << (walls.model == WallCondition::Model::mirrorGhosts ? " mirror ghosts" : " fixed wall particles") << "\n";
+       << (walls.model == WallCondition::Model::mirrorGhosts ? " mirror ghosts" : " fixed wall particles")
+       << (walls.model == WallCondition::Model::mirrorGhosts && walls.repulsion
+               ? std::string(", wall repulsion ") + (walls.quadraticRepulsion ? "quadratic" : "linear")
+               : std::string())
+       << "\n";
     if (particleRepulsion.enabled()) os << "    particleRepulsion " << particleRepulsion.summary() << "\n";
     for (const auto& [name, dict] : runtimeTerms)
     {

@@ -16,7 +16,7 @@
 //   densityDiffusion { type antuono; delta 0.1; }   // none | molteniColagrossi | antuono | deltaLES (Cdelta)
 //   particleShifting { type none; }                 // none | deltaPlus (Uref, R, n, maxShift)
 //   freeSurface { type none; }                      // none | marrone
-//   walls { type freeSlip; }                        // freeSlip | noSlip (mirror ghosts); repulsion on | off
+//   walls { type freeSlip; }                        // freeSlip | noSlip (mirror ghosts); repulsion on | off; repulsionLaw quadratic | linear
 //   particleRepulsion { type none; }                // none | spring (law, range, frequency, pairs); optional
 #pragma once
 
@@ -48,8 +48,11 @@ namespace sph
 //   repulsion       (mirror ghosts) the short-range wall repulsion that keeps particles from passing the
 //                   wall (boundaries/wallRepulsion.H; on by default). Off: the old behaviour, where
 //                   a particle that slips through is reflected back by the guard (booked, warned about).
-//                   Measured on the 10 mm dam break, deltaSPH: on 0 reflections in 1880 steps, off 488 in
-//                   1078 steps (doc/robustness.md)
+//                   Measured on the 10 mm dam break, deltaSPH: off 488 reflections in 1078 steps; on
+//                   with the linear law 0 in 1880 steps, with the quadratic law 0 in 1288 (doc/robustness.md)
+//   repulsionLaw    quadratic (the default: acceleration k s^2/r_w at depth s, whose stiffness 2 k s/r_w
+//                   holds the step only as deep as a particle goes) | linear (k s, the former law, whose
+//                   constant stiffness holds the step to 1/omega as soon as a particle is in the range)
 struct WallCondition
 {
     enum class Type { freeSlip, noSlip };
@@ -57,6 +60,7 @@ struct WallCondition
     Type type = Type::freeSlip;
     Model model = Model::mirrorGhosts;
     bool repulsion = true;
+    bool quadraticRepulsion = true;
 };
 
 struct SphSchemes
