@@ -45,7 +45,7 @@ struct TimeStepControls
     double maxForceNumber = 0.25;   // dt <= maxForceNumber sqrt(h / |a|_max)
     // dt <= maxWallApproachNumber r_w / v_n max: a particle that can reach the wall repulsion's range
     // r_w in an acoustic step enters it by at most this share of r_w per step; and while one is in the
-    // range, dt <= 1/omega, the repulsion's frequency (FlowSolver::wallRepulsionRange)
+    // range, dt <= 1/Omega, Omega^2 its law's stiffness at the particle's depth (boundaries/wallRepulsion.H)
     double maxWallApproachNumber = 0.5;
     // dt <= maxPairApproachNumber R / v_max: the same two rules for the particle repulsion's pairs
     // (terms/particleRepulsion.H): a pair closes into its range R by at most this share of R a step,
@@ -116,7 +116,7 @@ public:
         ChannelArray power{};
         double maxAcceleration = 0, maxNuT = 0, maxNuDelta = 0;  // the largest pair coefficients alpha_ij, delta_ij
         // The fastest approach to a wall of a particle within an acoustic step of its repulsion; at
-        // least maxWallApproachNumber r_w omega when one is in the range (the step 1/omega)
+        // least maxWallApproachNumber r_w Omega when one is in the range (the step 1/Omega)
         double maxWallApproach = 0;
         // The same for the particle repulsion's pairs (terms/particleRepulsion.H): the fastest closing
         // speed of a pair within an acoustic step of its range, or maxPairApproachNumber R Omega in it
