@@ -68,5 +68,12 @@ foreach(pair "testPostProcessing:particlesToVTK" "testApplications:blockParticle
   endif()
 endforeach()
 
+# The flagship's budget residual on halving the step, with the right-hand side's switches held through
+# each step and decided per stage (tests/energy/runSwitchConvergence, about 40 s on 2 threads).
+add_test(NAME energy.switchesHeldThroughTheStep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/energy/runSwitchConvergence -bin ${PROJECT_SOURCE_DIR}/platforms/bin
+                 -case ${PROJECT_SOURCE_DIR}/tutorials/slowdHeave)
+set_tests_properties(energy.switchesHeldThroughTheStep PROPERTIES TIMEOUT 900)
+
 # The installed tree and a project built against it (tests/install).
 add_subdirectory(install)

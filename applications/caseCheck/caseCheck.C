@@ -177,7 +177,7 @@ StartTimeStep startTimeStep(FlowSolver<D>& solver, const ControlDict& control, c
     typename FlowSolver<D>::Derivative k;
     typename FlowSolver<D>::StageInfo info;
     solver.evaluate(solver.state(), start.time, k, info);
-    const TimeStepControls controls{control.maxCFL, control.maxViscousNumber, control.maxDiffusionNumber, control.maxForceNumber};
+    const TimeStepControls controls = timeStepControls(control);
     // The solver's own limit with one factor at a time, the others infinite: each limit alone.
     const double inf = std::numeric_limits<double>::infinity();
     auto alone = [&](const TimeStepControls& c) {

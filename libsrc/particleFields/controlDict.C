@@ -81,6 +81,9 @@ ControlDict ControlDict::read(const fs::path& caseDir)
     c.maxDiffusionNumber = positiveScalarOr(d, "maxDiffusionNumber", 0.125);
     c.maxForceNumber = positiveScalarOr(d, "maxForceNumber", 0.25);
     c.minDeltaTFraction = positiveScalarOr(d, "minDeltaTFraction", 1e-3);
+    c.maxWallApproachNumber = positiveScalarOr(d, "maxWallApproachNumber", 0.5);
+    c.maxPairApproachNumber = positiveScalarOr(d, "maxPairApproachNumber", 0.5);
+    c.freezeSwitches = d.getBoolOr("freezeSwitches", true);
     if (d.found("functions"))
     {
         // The function objects check their own keywords: copy them out, then mark them known here.

@@ -6,7 +6,9 @@
 //   writeFormat ascii|binary; writePrecision 6; writeCompression off|on (field files as name.gz); timeFormat general|fixed|scientific; timePrecision 6;
 //   purgeWrite 0; runTimeModifiable yes; logInterval 100 (steps between progress lines);
 //   maxCFL 1; maxViscousNumber 0.125; maxDiffusionNumber 0.125 (deltaLES density diffusion);
-//   maxForceNumber 0.25; minDeltaTFraction 1e-3;
+//   maxForceNumber 0.25; maxWallApproachNumber 0.5; maxPairApproachNumber 0.5 (the two repulsions'
+//   contact limits, models/solver/flowSolver.H); minDeltaTFraction 1e-3; freezeSwitches yes (the right-hand side's switches
+//   held through a step: models/terms/stepSwitches.H);
 //   functions { energy { type energy; } }
 #pragma once
 
@@ -41,7 +43,8 @@ struct ControlDict
     bool runTimeModifiable = true;
     long logInterval = 100;
     double maxCFL = 1.0, maxViscousNumber = 0.125, maxDiffusionNumber = 0.125, maxForceNumber = 0.25,
-           minDeltaTFraction = 1e-3;
+           minDeltaTFraction = 1e-3, maxWallApproachNumber = 0.5, maxPairApproachNumber = 0.5;
+    bool freezeSwitches = true;
     Dictionary functions;  // the function objects' sub-dictionaries, read by their owners
 
     std::filesystem::path file;

@@ -1,7 +1,8 @@
 // deltaLES density diffusion's ceiling, densityDiffusion { maxDelta M; }: nu^delta_i <= M h c0.
 // Without it the surge toe of a dam break (a free-surface particle on the floor, whose renormalised
 // velocity gradient is one-sided) sets nu^delta and holds the step 10 to 100 times below the acoustic
-// one (doc/validation.md). The properties: the ceiling holds at every particle and every step, so the
+// one (doc/validation.md). The properties: the ceiling holds at every particle and every step's first
+// stage (it is a switch held through the step, terms/stepSwitches.H), so the
 // diffusion limit 0.125 h^2 / delta_ij can never fall below 0.125 h / (M c0); and where the flow's
 // nu^delta stays under the ceiling the run is the uncapped run, bit for bit.
 #include "solverTestCases.H"
@@ -41,6 +42,13 @@ CollapseResult collapse(const std::string& overrides, int steps, double c0)
     for (int k = 0; k < steps; ++k)
     {
         t += solver.step(t, 1.0);
+        // The ceiling is a switch held through a step (terms/stepSwitches.H): a particle under it at
+        // the step's first stage keeps its own nu^delta in the later stages, however near the ceiling.
+        // Where it holds exactly is an evaluation that decides: a step's first stage, which sets the
+        // step, or a lone one as here.
+        typename FlowSolver<2>::Derivative k1;
+        typename FlowSolver<2>::StageInfo info;
+        solver.evaluate(solver.state(), t, k1, info);
         const auto& nuD = solver.densityDiffusivity();
         r.maxNuDelta = std::max(r.maxNuDelta, *std::max_element(nuD.begin(), nuD.end()));
         if (solver.lastBindingLimit() == FlowSolver<2>::TimeStepLimit::diffusion)

@@ -67,7 +67,7 @@ void settle(const Application& app, const Tank& tank)
     const ControlDict control = ControlDict::read(caseDir);
     FlowSettings settings = readFlowSettings(caseDir, tank);
     settings.timeStep =
-        TimeStepControls{control.maxCFL, control.maxViscousNumber, control.maxDiffusionNumber, control.maxForceNumber};
+        timeStepControls(control);
     const StartPoint start = readStart(caseDir, control, tank, RecoverWrites::yes);
     if (start.hasEnergyReference)
         throw IOError((caseDir / start.name / "uniform" / "time").string(), 0, "energy",

@@ -336,7 +336,7 @@ private:
 
     TimeStepControls timeStepControls() const
     {
-        return TimeStepControls{control_.maxCFL, control_.maxViscousNumber, control_.maxDiffusionNumber, control_.maxForceNumber};
+        return sph::timeStepControls(control_);
     }
 
     EnergyState energyState() const

@@ -687,7 +687,7 @@ void FlowSolver<D>::renormalisationPass(const State& s)
         return;
     }
     const GradientSources<D> sources{xs_.data(), us_.data(), rhos_.data(), Vs_.data(), &kernel_};
-    const GradientFields<D> fields{lambda_.data(), normal_.data(), gradRho_.data(), du_.data(), nuT_.data(), nuD_.data()};
+    const GradientFields<D> fields{lambda_.data(), normal_.data(), gradRho_.data(), du_.data(), nuT_.data(), nuD_.data(), &switches_};
     const std::size_t firstGhost = nImagesEnd_;
 
     // Without run-time terms the loop is compiled without their (virtual) calls, which would keep each
@@ -736,7 +736,8 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
     const std::size_t N = size();
     const SphSchemes& sc = settings_.schemes;
     const auto& fs = sc.freeSurface;
-    if (fs.enabled())
+    // The flags are switches of the step (stepSwitches.H): decided at its first stage, then held.
+    if (fs.enabled() && (switches_.deciding() || flag_.size() != N))
     {
         flag_.assign(N, SurfaceFlag::interior);
         const double hs = fs.scanRadius * h_;
@@ -778,7 +779,8 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
     const bool detection = fs.enabled();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < N; ++i)
-        du_[i] = shifting.limited(du_[i], detection, lambda_[i], detection && flag_[i] != SurfaceFlag::interior, normal_[i]);
+        du_[i] = shifting.limited(du_[i], detection, lambda_[i], detection && flag_[i] != SurfaceFlag::interior, normal_[i],
+                                  [&](StepSwitches::Bit b, bool condition) { return switches_.hold(i, b, condition); });
 }
 
 // The sources' share of the gradient pass: the fluid's own, then each provider's (copied from the
@@ -901,8 +903,10 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             if (isHalo(i)) haloSums.runtimeWallForce.resize(R, Vec::Zero());
             ChunkSums& cs = isHalo(i) ? haloSums : chunkSums;
             const double rhoi = s.rho[i];
+            const bool nearSurface = fsOn && flag_[i] != SurfaceFlag::interior;
+            const bool tensile = switches_.hold(i, StepSwitches::tensile, sc.pressureGradient.acts(p_[i], nearSurface));
             const PairTarget<D> target{i, s.u[i], du_[i], gradRho_[i], rhoi, p_[i], nuT_[i], nuD_[i], 1.0 / rhoi,
-                                       rho0 / rhoi * K, fsOn && flag_[i] != SurfaceFlag::interior};
+                                       rho0 / rhoi * K, nearSurface, tensile};
             std::array<TermSums<D>, nTerms> sums;
             std::array<double, nTerms> scales{};
             if (runtime)
@@ -1133,6 +1137,7 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
     clock.book(Phase::neighbourStage);
     extrapolateWallParticles(t);
     clock.book(Phase::walls);
+    switches_.beginEvaluation(N, insideStep_, settings_.timeStep.freezeSwitches);
     renormalisationPass(s);
     clock.book(Phase::gradients);
     if (settings_.schemes.freeSurface.enabled() || settings_.schemes.particleShifting.enabled()) freeSurfacePass(s);

@@ -13,12 +13,14 @@
 #pragma once
 
 #include "caseProperties.H"
+#include "controlDict.H"
 #include "energyChannels.H"
 #include "flowView.H"
 #include "kernel.H"
 #include "particleSet.H"
 #include "sourceProvider.H"
 #include "sphSchemes.H"
+#include "stepSwitches.H"
 #include "tankMotion.H"
 
 #include <Eigen/Core>
@@ -51,7 +53,20 @@ struct TimeStepControls
     // (terms/particleRepulsion.H): a pair closes into its range R by at most this share of R a step,
     // and while one is in it, dt <= 1/Omega of its relative motion
     double maxPairApproachNumber = 0.5;
+    // The right-hand side's switches decided at a step's first RK4 stage and held through its others,
+    // so that the budget closes to RK4's error (terms/stepSwitches.H); controlDict `freezeSwitches`
+    bool freezeSwitches = true;
 };
+
+// controlDict's time-step limits, as the solver takes them.
+inline TimeStepControls timeStepControls(const ControlDict& c)
+{
+    TimeStepControls t{c.maxCFL, c.maxViscousNumber, c.maxDiffusionNumber, c.maxForceNumber};
+    t.maxWallApproachNumber = c.maxWallApproachNumber;
+    t.maxPairApproachNumber = c.maxPairApproachNumber;
+    t.freezeSwitches = c.freezeSwitches;
+    return t;
+}
 
 struct FlowSettings
 {
@@ -357,6 +372,7 @@ private:
     std::vector<double> lambda_, nuT_, nuD_;
     std::vector<Vec> gradRho_, normal_, du_;
     std::vector<SurfaceFlag> flag_;
+    StepSwitches switches_;  // the right-hand side's switches, held through a step (terms/stepSwitches.H)
     std::vector<std::uint8_t> surfaceOnly_;  // the band pass's read-only copy of the surface flags
     // RK4 scratch.
     State stageState_;

@@ -70,7 +70,7 @@ struct DensityDiffusionTerm
         return t;
     }
 
-    double nuDelta(double normD) const { return std::min(Cdelta * Cdelta * l * l * normD, nuDeltaCeiling); }
+    double rawNuDelta(double normD) const { return Cdelta * Cdelta * l * l * normD; }
 
     // psi_ij . gradW, with x_ij = x_i - x_j (so x_ji = -x_ij) and the renormalised density gradients.
     template<class Vec>
@@ -122,7 +122,10 @@ struct DensityDiffusionTerm
                         const GradientFields<D>& out) const
     {
         out.gradRho[t.i] = r.L * sum.sumRho;
-        if (type == Type::deltaLES) out.nuDelta[t.i] = nuDelta(r.strainRate);
+        if (type != Type::deltaLES) return;
+        // The ceiling is a switch: held at it or not, as the step's first stage decided (stepSwitches.H).
+        const double raw = rawNuDelta(r.strainRate);
+        out.nuDelta[t.i] = out.switches->hold(t.i, StepSwitches::diffusionCapped, raw > nuDeltaCeiling) ? nuDeltaCeiling : raw;
     }
 };
 

@@ -19,6 +19,8 @@
 // in parallel and no sum depends on the thread count.
 #pragma once
 
+#include "stepSwitches.H"
+
 #include "kernel.H"
 
 #include <Eigen/Core>
@@ -86,6 +88,7 @@ struct GradientFields
     Vec* shift;
     double* nuT;
     double* nuDelta;
+    StepSwitches* switches;  // the switches a finish decides at a step's first stage and holds after
 };
 
 // Minimum eigenvalue of the symmetric part of a small matrix.

@@ -61,6 +61,8 @@ struct PairTarget
     double invRho;       // 1/rho_i
     double viscFactor;   // (rho0/rho_i) K, the viscous terms' prefactor
     bool nearSurface;    // a free-surface particle or in its band
+    bool tensile;        // the tensile control acts on it: p_i < 0 away from the surface, as decided at the
+                         // step's first stage (stepSwitches.H)
 };
 
 // One neighbour j of the target: x_ij = x_i - x_j, gradW_ij = F(r) x_ij, V_j = m_j / rho_j.

@@ -13,6 +13,7 @@
 
 #include "dictionary.H"
 #include "gradientTerm.H"
+#include "stepSwitches.H"
 #include "switchedOffKeywords.H"
 
 #include <cmath>
@@ -62,18 +63,20 @@ struct ParticleShiftingTerm
     // The free-surface treatment and the limiter of a raw shifting velocity du (the free-surface pass):
     // with detection, zero where lambda < lambdaZero, projected on the tangent plane of the normal n
     // where lambda <= lambdaInterior or near the surface (a surface or band particle); then
-    // |du| <= maxShift Uref.
-    template<class Vec>
-    Vec limited(Vec du, bool detection, double lambda, bool nearSurface, const Vec& n) const
+    // |du| <= maxShift Uref. Each of the three decisions goes through `hold(bit, condition)`, which
+    // returns the condition or, in a step's later RK4 stages, what the first stage decided
+    // (solver/stepSwitches.H): the treatment is then one smooth function over the step.
+    template<class Vec, class Hold>
+    Vec limited(Vec du, bool detection, double lambda, bool nearSurface, const Vec& n, Hold&& hold) const
     {
         if (detection)
         {
-            if (lambda < lambdaZero) du.setZero();
-            else if (lambda <= lambdaInterior || nearSurface) du -= n * n.dot(du);
+            if (hold(StepSwitches::shiftZero, lambda < lambdaZero)) du.setZero();
+            else if (hold(StepSwitches::shiftTangential, lambda <= lambdaInterior || nearSurface)) du -= n * n.dot(du);
         }
         const double maxDu = maxShift * Uref;
         const double norm = du.norm();
-        if (norm > maxDu) du *= maxDu / norm;
+        if (hold(StepSwitches::shiftLimited, norm > maxDu) && norm > 0) du *= maxDu / norm;
         return du;
     }
 

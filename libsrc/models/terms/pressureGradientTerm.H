@@ -28,12 +28,9 @@ struct PressureGradientTerm
         return t;
     }
 
-    // P_ij for target i; `nearSurface`: i is a free-surface particle or in its band.
-    double pairPressure(double pi, double pj, bool nearSurface) const
-    {
-        if (type == Type::tensileControl && pi < 0 && !nearSurface) return pj - pi;
-        return pj + pi;
-    }
+    // Whether the control acts on target i (P_ij = p_j - p_i): p_i < 0 and i neither a free-surface
+    // particle nor in its band.
+    bool acts(double pi, bool nearSurface) const { return type == Type::tensileControl && pi < 0 && !nearSurface; }
 };
 
 // The symmetric pressure gradient -(1/rho_i) sum_j (p_j + p_i) gradW_ij V_j (pairTerm.H's concept). Its
@@ -54,8 +51,8 @@ struct PressureForce
 };
 
 // The tensile-instability control's correction to it: P_ij - (p_i + p_j) = -2 p_i where p_i < 0 away
-// from the free surface (Sun et al. 2018). All its power, ghost pairs' too, is the control's channel:
-// the correction is not a force of the walls.
+// from the free surface (Sun et al. 2018), where the target's `tensile` says the control acts. All its
+// power, ghost pairs' too, is the control's channel: the correction is not a force of the walls.
 struct TensileControlCorrection
 {
     bool on = false;
@@ -63,7 +60,7 @@ struct TensileControlCorrection
     template<int D>
     void pair(const PairSources<D>&, const PairTarget<D>& t, const PairGeometry<D>& g, TermSums<D>& sum) const
     {
-        if (t.p < 0 && !t.nearSurface) sum.add(g.ghost, Eigen::Matrix<double, D, 1>((2 * t.p * g.Vj) * g.gradW));
+        if (t.tensile) sum.add(g.ghost, Eigen::Matrix<double, D, 1>((2 * t.p * g.Vj) * g.gradW));
     }
     template<int D>
     double scale(const PairTarget<D>& t) const { return t.invRho; }
