@@ -481,7 +481,7 @@ BlockParticlesResult generateParticles(const BlockParticlesSpec& spec, const Tra
                 {
                     const std::size_t i = members[q].second;
                     p[i] = transport.rho0 * gmag * (surface - members[q].first);
-                    rho[i] = transport.rho0 + p[i] / (transport.c0 * transport.c0);
+                    rho[i] = transport.density(p[i]);
                 }
                 runStart = k + 1;
             }

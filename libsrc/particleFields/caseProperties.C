@@ -32,6 +32,14 @@ TransportProperties readTransportProperties(const fs::path& caseDir)
     t.nu = d.getScalar("nu");
     if (t.nu < 0) throw IOError(d.file(), d.entry("nu").line, "nu", "expected a non-negative viscosity");
     t.c0 = positive(d, "c0");
+    if (d.found("pBackground"))
+    {
+        t.pBackground = d.getScalar("pBackground");
+        if (!std::isfinite(t.pBackground) || t.pBackground < 0)
+            throw IOError(d.file(), d.entry("pBackground").line, "pBackground", "expected a non-negative background pressure");
+        t.pBackgroundFile = d.file();
+        t.pBackgroundLine = d.entry("pBackground").line;
+    }
     d.checkUnknownKeywords();
     return t;
 }

@@ -6,6 +6,9 @@
 //                                  (or another shape, tankShape.H)
 #pragma once
 
+#include <cmath>
+#include <string>
+
 #include "dictionary.H"
 #include "particleSet.H"
 #include "tankShape.H"
@@ -21,7 +24,22 @@ struct TransportProperties
 {
     double rho0 = 1000;  // reference density [kg/m^3]
     double nu = 0;       // kinematic viscosity [m^2/s]
-    double c0 = 0;       // speed of sound [m/s], p = c0^2 (rho - rho0)
+    double c0 = 0;       // speed of sound [m/s], p = c0^2 (rho - rho0) + pBackground
+    double pBackground = 0;  // p_b [Pa]: optional, for closed and periodic cases (refused with a free surface)
+    // Where pBackground was set (for the refusal's message); empty when it was not.
+    std::string pBackgroundFile;
+    int pBackgroundLine = 0;
+
+    // The linear state equation and its inverse: the one place they are written.
+    double pressure(double rho) const { return c0 * c0 * (rho - rho0) + pBackground; }
+    double density(double p) const { return rho0 + (p - pBackground) / (c0 * c0); }
+    // The compressible energy per unit mass, e(rho) = integral from rho0 to rho of p/rho'^2 drho'
+    // (physics.md 3.1): c0^2 [ln(rho/rho0) + rho0/rho - 1] + p_b (1/rho0 - 1/rho).
+    double compressibleEnergy(double rho) const
+    {
+        const double ratio = rho0 / rho;
+        return c0 * c0 * (-std::log(ratio) + ratio - 1) + pBackground * (1 - ratio) / rho0;
+    }
 };
 
 TransportProperties readTransportProperties(const std::filesystem::path& caseDir);

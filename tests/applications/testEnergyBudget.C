@@ -774,3 +774,29 @@ TEST_F(EnergyBudgetTest, ChannelColumnsThatBreakTheNamingRuleAreIOErrors)
         EXPECT_NE(e.message().find("Wfriction has no power column Pfriction"), std::string::npos) << e.what();
     }
 }
+
+// Every channel of a device beyond the seed model (the particle repulsion) is printed under its own
+// heading, after the model's channels and their total, with its share and the devices' sum; the total
+// still includes it (it was booked).
+TEST(EnergyBudgetDevices, ChannelsBeyondTheModelHaveTheirOwnHeading)
+{
+    sph::EnergyBudget b;
+    b.channels = {{"WV", 1.0, 0.25}, {"WN_diffusion", 2.0, 0.5}, {"WN_repulsion", 1.0, 0.25}, {"WN", 3.0, 0.75}};
+    b.dissipatedTotal = 4.0;
+    std::ostringstream os;
+    sph::printEnergyBudget(os, b);
+    const std::string text = os.str();
+    const auto heading = text.find("Devices beyond the model");
+    ASSERT_NE(heading, std::string::npos) << text;
+    const auto repulsion = text.find("WN_repulsion");
+    EXPECT_GT(repulsion, heading) << text;  // only under the heading
+    EXPECT_LT(text.find("WN_diffusion"), heading) << text;
+    EXPECT_LT(text.find("total"), heading) << text;
+    EXPECT_NE(text.find("devices (sum)"), std::string::npos) << text;
+    EXPECT_NE(text.find("25.00 %", heading), std::string::npos) << text;
+    // Without a device channel, no heading.
+    b.channels.erase(b.channels.begin() + 2);
+    std::ostringstream without;
+    sph::printEnergyBudget(without, b);
+    EXPECT_EQ(without.str().find("Devices beyond the model"), std::string::npos);
+}

@@ -2,6 +2,8 @@
 // its residual shrinking like dt^4, the viscous decay of a standing wave against linear theory, the
 // signs of the dissipative channels, and frame invariance of the dissipation in a heaving tank.
 #include "energyFunctionObject.H"
+#include "functionObjectList.H"
+#include "solverFlowView.H"
 #include "solverTestCases.H"
 
 #include <gtest/gtest.h>
@@ -9,6 +11,9 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <filesystem>
+
+#include <unistd.h>
 
 namespace
 {
@@ -351,4 +356,47 @@ TEST(EnergyBudget, HeavingTankResidualConvergesLikeDtToTheFourth)
     const auto coarse = run(1.0), fine = run(0.5);
     EXPECT_LT(coarse.first, 1e-3 * coarse.second);
     EXPECT_GT(coarse.first / fine.first, 8.0);
+}
+
+// sphFlow's energy function object warns, once, when the residual passes 0.5 % of the energy put in:
+// a swaying tank (work put in) whose reference energy is moved by 1 % of the work it ends with opens the
+// budget by that much (the warning, once, however many rows follow); the true reference does not warn.
+TEST(EnergyBudget, TheEnergyFunctionObjectWarnsOnceOfAnOpenBudget)
+{
+    const double L = 0.1, H = 0.05, k = M_PI / L, omega1 = std::sqrt(9.81 * k * std::tanh(k * H));
+    auto run = [&](double shiftByWork) {
+        const Tank tank = boxTank(2, 0.005, vector::Zero(), vector(L, 0.1, 0), BoundaryType::wall);
+        const vector gravity(0, -9.81, 0);
+        FlowSettings settings = makeSettings(tank, presetText("deltaSPH"), 1000, 1e-6, 20, gravity);
+        settings.motion.frame = Frame::tank;
+        settings.motion.motion = TankMotion::harmonic(0.004, omega1, vector::UnitX(), TankMotion::Kind::harmonicSway);
+        FlowSolver<2> solver(settings, latticeFluid(tank, vector::Zero(), vector(L, H, 0), 1000, 20, gravity));
+        const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                          ("sloshSPH_testOpenBudget_" + std::to_string(::getpid()));
+        std::filesystem::remove_all(dir);
+        FunctionObjectList fos(Dictionary::parse("energy { type energy; }", "<functions>"), FunctionObjectContext{dir, "0", 12});
+        const auto e0 = solver.energies();
+        // 1 % of the work the run ends with (measured first with shiftByWork 0: |Wext| at 0.1 s)
+        fos.find<EnergyFunctionObject>()->setReference(EnergyState{e0.EK, e0.EP + shiftByWork, e0.EC});
+        double t = 0;
+        long index = 0;
+        ::testing::internal::CaptureStderr();
+        while (t < 0.1 - 1e-12)
+        {
+            t += solver.step(t, 0.1 - t, [&] { fos.execute(SolverFlowView<2>(solver, t, index), false, false); });
+            ++index;
+        }
+        fos.flush();
+        const std::string err = ::testing::internal::GetCapturedStderr();
+        std::filesystem::remove_all(dir);
+        return std::make_pair(err, std::abs(solver.works()[int(Channel::external)]));
+    };
+    const auto [quiet, Wext] = run(0);
+    EXPECT_EQ(quiet.find("residual"), std::string::npos) << quiet;
+    ASSERT_GT(Wext, 0);
+    const auto [warned, unused] = run(0.01 * Wext);
+    const auto first = warned.find("the budget's residual");
+    ASSERT_NE(first, std::string::npos) << warned;
+    EXPECT_EQ(warned.find("the budget's residual", first + 1), std::string::npos) << warned;  // once
+    EXPECT_NE(warned.find("past 0.5 %"), std::string::npos) << warned;
 }

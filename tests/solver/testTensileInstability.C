@@ -170,3 +170,25 @@ TEST(TensileInstability, HeavingTankTensionStage)
 }
 
 } // namespace
+
+// The cavitation warning tells pairing under tension from a squeezed lattice, and quotes pressures in
+// the case's own units (no "Pa": a case may be dimensionless) and as a share of rho0 c0^2.
+TEST(CavitationWarning, TellsTensionFromASqueezedLatticeInTheCasesUnits)
+{
+    sph::FlowSolver<2>::Diagnostics d;
+    d.pairedShare = 0.2;
+    d.pressureScale = 100;  // a dimensionless case: rho0 = 1, c0 = 10
+    d.pMin = -0.5;
+    const std::string tension = sph::FlowSolver<2>::cavitationWarning(d);
+    EXPECT_NE(tension.find("under tension"), std::string::npos) << tension;
+    EXPECT_NE(tension.find("-0.005 rho0 c0^2"), std::string::npos) << tension;
+    EXPECT_EQ(tension.find("Pa"), std::string::npos) << tension;
+    d.pMin = 0.25;
+    const std::string squeezed = sph::FlowSolver<2>::cavitationWarning(d);
+    EXPECT_NE(squeezed.find("squeezed lattice"), std::string::npos) << squeezed;
+    EXPECT_EQ(squeezed.find("under tension"), std::string::npos) << squeezed;
+    d.pBackground = 1;  // below the background pressure a particle is in tension
+    EXPECT_NE(sph::FlowSolver<2>::cavitationWarning(d).find("under tension"), std::string::npos);
+    d.pairedShare = 0.01;
+    EXPECT_TRUE(sph::FlowSolver<2>::cavitationWarning(d).empty());
+}

@@ -342,7 +342,7 @@ void applyBlock(const CompiledFieldValues& block, std::size_t i, ExpressionScope
     // Each particle keeps its volume m / rho, the lattice cell it stands for.
     m[i] *= newRho / rho[i];
     rho[i] = newRho;
-    p[i] = tp.c0 * tp.c0 * (newRho - tp.rho0);
+    p[i] = tp.pressure(newRho);
 }
 
 } // namespace

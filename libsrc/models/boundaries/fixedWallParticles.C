@@ -38,7 +38,7 @@ void FixedWallParticles<D>::fill(const SourceStage<D>& stage, SourceArrays<D>& s
         s.u[g] = stage.wallVelocity;
         s.uViscous[g] = stage.wallVelocity;
         s.rho[g] = stage.rho0;
-        s.p[g] = 0;
+        s.p[g] = stage.transport.pBackground;
         s.V[g] = volume_;
         s.parent[g] = -1;
         s.reflect[g] = wallAxes(stage.tank, positions_[w]);

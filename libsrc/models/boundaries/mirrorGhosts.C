@@ -64,7 +64,7 @@ void MirrorGhosts<D>::ghostValues(const SourceStage<D>& stage, SourceArrays<D>& 
 {
     const std::size_t k = static_cast<std::size_t>(s.parent[g]);
     s.p[g] = stage.fluidPressure[k] + stage.rho0 * stage.wallForce.dot(s.x[g] - s.origin[g]);
-    s.rho[g] = stage.rho0 + s.p[g] / (stage.c0 * stage.c0);
+    s.rho[g] = stage.transport.density(s.p[g]);
     s.V[g] = stage.fluidMass[k] / s.rho[g];
     s.uViscous[g] = stage.noSlip ? Vec(2 * stage.wallVelocity - stage.fluidVelocity[k]) : s.u[g];
 }

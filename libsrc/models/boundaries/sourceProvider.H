@@ -60,11 +60,12 @@ struct SourceStage
     Vec wallVelocity;  // U_w
     Vec wallForce;     // g - a_w, the force per unit mass the walls feel (hydrostatic corrections)
     double rho0, c0;
+    const TransportProperties& transport;  // the state equation
     double support, skin;
     bool noSlip;
     const Vec* fluidVelocity;     // the stage's state u
     const double* fluidMass;
-    const double* fluidPressure;  // p = c0^2 (rho - rho0)
+    const double* fluidPressure;  // p = c0^2 (rho - rho0) + p_b
 };
 
 // The fluid's gradient-pass results, which images and ghosts copy.

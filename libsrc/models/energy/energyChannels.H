@@ -62,6 +62,11 @@ inline int registerChannel(const std::string& name, bool numerical)
     return static_cast<int>(r.names.size() - 1);
 }
 
+// A channel of a device beyond the seed model (physics.md's decisions: the SLOWD slides' model is the
+// specification; a remedy outside it is a device, its work shown apart so that a reader sees how much
+// of the answer is not the flow's): the particle repulsion.
+inline bool isDeviceChannel(const std::string& name) { return name == "WN_repulsion"; }
+
 inline int channelCount() { return static_cast<int>(ChannelRegistry::instance().names.size()); }
 inline const std::vector<std::string>& channelNames() { return ChannelRegistry::instance().names; }
 inline bool isNumerical(int c) { return ChannelRegistry::instance().numerical[static_cast<std::size_t>(c)]; }

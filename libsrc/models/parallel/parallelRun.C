@@ -374,7 +374,7 @@ GatheredFlowView ParallelRun<D>::gather(const Solver& solver, double t, long ind
     }
     Vec g;
     for (int a = 0; a < D; ++a) g[a] = s.gravity[a];
-    const auto e = fluidEnergies<D>(state, v.m_, g, s.transport.rho0, s.transport.c0);
+    const auto e = fluidEnergies<D>(state, v.m_, g, s.transport);
     v.energies_ = EnergyState{e.EK, e.EP, e.EC};
     return v;
 }

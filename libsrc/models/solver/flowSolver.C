@@ -326,7 +326,7 @@ template<int D>
 SourceStage<D> FlowSolver<D>::sourceStage(const State& s, double t) const
 {
     return SourceStage<D>{settings_.tank, wallOffset(t), wallVelocity(t), wallFrameForce(t), settings_.transport.rho0,
-                          settings_.transport.c0, support_, skin_,
+                          settings_.transport.c0, settings_.transport, support_, skin_,
                           settings_.schemes.walls.type == WallCondition::Type::noSlip, s.u.data(), m_.data(), p_.data()};
 }
 
@@ -413,7 +413,7 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
             sumR += W * r;
             sumU += us_[f] * W;
         }
-        double p = 0;
+        double p = settings_.transport.pBackground;
         Vec uTilde = Uw;
         if (sumW > 0)
         {
@@ -421,7 +421,7 @@ void FlowSolver<D>::extrapolateWallParticles(double t)
             uTilde = sumU / sumW;
         }
         ps_[w] = p;
-        rhos_[w] = rho0 + p / (c0 * c0);
+        rhos_[w] = settings_.transport.density(p);
         Vs_[w] = wallVolume_;
         uvs_[w] = noSlip ? Vec(2 * Uw - uTilde) : uTilde;
     }
@@ -1108,7 +1108,7 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
 #pragma omp parallel for schedule(static) reduction(min : firstNonFinite)
     for (std::size_t i = 0; i < N; ++i)
     {
-        p_[i] = c02 * (s.rho[i] - rho0);
+        p_[i] = settings_.transport.pressure(s.rho[i]);
         V_[i] = m_[i] / s.rho[i];
         if (!(s.x[i].allFinite() && s.u[i].allFinite() && std::isfinite(s.rho[i]))) firstNonFinite = std::min(firstNonFinite, i);
     }
@@ -1147,6 +1147,36 @@ void FlowSolver<D>::evaluate(const State& s, double t, Derivative& out, StageInf
     forcePass(s, t, out, info);
     clock.book(Phase::force);
     if (!insideStep_) lastPowers_ = info.power;
+    if (!backgroundPressureChecked_) refuseBackgroundPressureAtAFreeSurface(s);
+}
+
+// A background pressure p_b belongs to a closed or periodic case: at a free surface p = p_b would pull
+// the surface particles outwards (p = 0 is the surface's condition). A particle whose kernel sum
+// sum_j W_ij V_j (the sources included: images, ghosts, wall particles) falls below 3/4 has a free
+// surface within its support (1/2 at a flat surface); found once, at the first evaluation, before any
+// step is taken.
+template<int D>
+void FlowSolver<D>::refuseBackgroundPressureAtAFreeSurface(const State& s)
+{
+    backgroundPressureChecked_ = true;
+    const TransportProperties& tp = settings_.transport;
+    if (tp.pBackground == 0) return;
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        if (isHalo(i)) continue;
+        double sum = kernel_.W(0) * V_[i];
+        forEachNeighbour(i, [&](std::size_t j) {
+            if (j != i) sum += kernel_.W((s.x[i] - xs_[j]).norm()) * Vs_[j];
+        });
+        if (sum < 0.75)
+        {
+            std::ostringstream os;
+            os << "a background pressure needs a case without a free surface (closed or periodic): particle id " << id_[i]
+               << " at (" << s.x[i].transpose() << ") has a kernel sum of " << sum
+               << " (below 3/4: a free surface within its support); remove pBackground";
+            throw IOError(tp.pBackgroundFile, tp.pBackgroundLine, "pBackground", os.str());
+        }
+    }
 }
 
 template<int D>
@@ -1397,11 +1427,10 @@ double FlowSolver<D>::step(double t, double dtMax, const std::function<void()>& 
 
 template<int D>
 typename FlowSolver<D>::Energies fluidEnergies(const typename FlowSolver<D>::State& s, const std::vector<double>& m,
-                                               const Eigen::Matrix<double, D, 1>& g, double rho0, double c0,
+                                               const Eigen::Matrix<double, D, 1>& g, const TransportProperties& transport,
                                                const std::uint8_t* skip)
 {
     using Energies = typename FlowSolver<D>::Energies;
-    const double c02 = c0 * c0;
     const std::size_t N = m.size();
     std::vector<Energies> chunks(chunkCount(N));
 #pragma omp parallel for schedule(static)
@@ -1413,9 +1442,7 @@ typename FlowSolver<D>::Energies fluidEnergies(const typename FlowSolver<D>::Sta
             if (skip && skip[i]) continue;
             e.EK += 0.5 * m[i] * s.u[i].squaredNorm();
             e.EP -= m[i] * g.dot(s.x[i]);
-            // e(rho) = c0^2 [ln(rho/rho0) + rho0/rho - 1]: the integral of p/rho^2 (physics.md 3.1)
-            const double ratio = rho0 / s.rho[i];
-            e.EC += m[i] * c02 * (-std::log(ratio) + ratio - 1);
+            e.EC += m[i] * transport.compressibleEnergy(s.rho[i]);
         }
         chunks[c] = e;
     }
@@ -1432,7 +1459,7 @@ typename FlowSolver<D>::Energies fluidEnergies(const typename FlowSolver<D>::Sta
 template<int D>
 typename FlowSolver<D>::Energies FlowSolver<D>::energies(const State& s) const
 {
-    return fluidEnergies<D>(s, m_, toDim<Vec>(settings_.gravity), settings_.transport.rho0, settings_.transport.c0,
+    return fluidEnergies<D>(s, m_, toDim<Vec>(settings_.gravity), settings_.transport,
                             halo_.empty() ? nullptr : halo_.data());
 }
 
@@ -1449,12 +1476,11 @@ ParticleSet FlowSolver<D>::toParticleSet(const std::string& name) const
     U.resize(N);
     rho = state_.rho;
     p.resize(N);
-    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
     for (std::size_t i = 0; i < N; ++i)
     {
         x[i] = to3(state_.x[i]);
         U[i] = to3(state_.u[i]);
-        p[i] = c02 * (state_.rho[i] - rho0);
+        p[i] = settings_.transport.pressure(state_.rho[i]);
     }
     set.scalarField("m") = m_;
     set.labelField("id") = id_;
@@ -1465,14 +1491,15 @@ template<int D>
 typename FlowSolver<D>::Diagnostics FlowSolver<D>::diagnostics() const
 {
     Diagnostics d;
-    const double rho0 = settings_.transport.rho0, c02 = settings_.transport.c0 * settings_.transport.c0;
+    d.pressureScale = settings_.transport.rho0 * settings_.transport.c0 * settings_.transport.c0;
+    d.pBackground = settings_.transport.pBackground;
     d.pMin = HUGE_VAL;
     d.pMax = -HUGE_VAL;
     for (std::size_t i = 0; i < size(); ++i)
     {
         if (isHalo(i)) continue;
         ++d.particles;
-        const double p = c02 * (state_.rho[i] - rho0);
+        const double p = settings_.transport.pressure(state_.rho[i]);
         d.pMin = std::min(d.pMin, p);
         d.pMax = std::max(d.pMax, p);
         d.UMax = std::max(d.UMax, state_.u[i].norm());
@@ -1511,19 +1538,33 @@ std::string FlowSolver<D>::cavitationWarning(const Diagnostics& d)
     if (!(d.pairedShare > cavitationShare)) return "";
     std::ostringstream os;
     os.precision(3);
-    os << "numerical cavitation: " << 100 * d.pairedShare << " % of the particles have a neighbour closer than "
-       << pairedDistance << " dx (particles pairing and clumping; the pressure is down to " << d.pMin
-       << " Pa): the flow there is not resolved (a scheme with particle shifting, deltaALESPH, keeps the particles apart;"
-          " where it still pairs them, system/sphSchemes' particleRepulsion { type spring; } holds them apart, at a cost"
-          " in steps and impact pressures: doc/robustness.md)";
+    const double tension = d.pBackground - d.pMin;  // > 0: some particle is in tension
+    auto pressure = [&](double p) {
+        std::ostringstream q;
+        q.precision(3);
+        q << p;
+        if (d.pressureScale > 0) q << " (" << p / d.pressureScale << " rho0 c0^2)";
+        return q.str();
+    };
+    os << 100 * d.pairedShare << " % of the particles have a neighbour closer than " << pairedDistance << " dx: ";
+    if (tension > 0)
+        os << "numerical cavitation under tension (particles pairing and clumping; the pressure is down to "
+           << pressure(d.pMin) << " in the case's units): the flow there is not resolved (a scheme with particle shifting,"
+              " deltaALESPH, keeps the particles apart; where it still pairs them, system/sphSchemes' particleRepulsion"
+              " { type spring; } holds them apart, at a cost in steps, impact pressures and a loss of its own:"
+              " doc/robustness.md)";
+    else
+        os << "a squeezed lattice, not numerical cavitation: no particle is in tension (the pressure is at least "
+           << pressure(d.pMin) << " in the case's units), the flow compresses rows of particles (a strain, or an"
+              " impact); particle shifting (deltaALESPH) regularises the spacing";
     return os.str();
 }
 
 template class FlowSolver<2>;
 template class FlowSolver<3>;
 template FlowSolver<2>::Energies fluidEnergies<2>(const FlowSolver<2>::State&, const std::vector<double>&,
-                                                  const Eigen::Matrix<double, 2, 1>&, double, double, const std::uint8_t*);
+                                                  const Eigen::Matrix<double, 2, 1>&, const TransportProperties&, const std::uint8_t*);
 template FlowSolver<3>::Energies fluidEnergies<3>(const FlowSolver<3>::State&, const std::vector<double>&,
-                                                  const Eigen::Matrix<double, 3, 1>&, double, double, const std::uint8_t*);
+                                                  const Eigen::Matrix<double, 3, 1>&, const TransportProperties&, const std::uint8_t*);
 
 } // namespace sph

@@ -235,6 +235,8 @@ public:
     struct Diagnostics
     {
         double pMin = 0, pMax = 0, UMax = 0;
+        double pressureScale = 0;    // rho0 c0^2, in the case's own units (the case may be dimensionless)
+        double pBackground = 0;      // below it a particle is in tension
         long freeSurfaceCount = -1;  // -1 when detection is off
         long wallReflections = 0;    // particles put back through a wall since the start of the run
         // The share of fluid particles with a fluid neighbour closer than pairedDistance dx: 0 on a
@@ -245,7 +247,10 @@ public:
     Diagnostics diagnostics() const;
     // Numerical cavitation, standardSPH's failure under negative pressure (particles pair and clump,
     // no NaN, a silently wrong answer): a warning for the log when over cavitationShare of the particles
-    // are paired, empty otherwise. The threshold is measured in doc/robustness.md.
+    // are paired, empty otherwise. The threshold is measured in doc/robustness.md. It tells pairing
+    // under tension (some p below the background pressure) from a squeezed lattice (no particle in
+    // tension: a compression, not the tensile instability), and quotes pressures in the case's units
+    // and as a share of rho0 c0^2.
     static constexpr double pairedDistance = 0.5, cavitationShare = 0.05;
     static std::string cavitationWarning(const Diagnostics& d);
 
@@ -373,6 +378,8 @@ private:
     std::vector<Vec> gradRho_, normal_, du_;
     std::vector<SurfaceFlag> flag_;
     StepSwitches switches_;  // the right-hand side's switches, held through a step (terms/stepSwitches.H)
+    bool backgroundPressureChecked_ = false;
+    void refuseBackgroundPressureAtAFreeSurface(const State& s);
     std::vector<std::uint8_t> surfaceOnly_;  // the band pass's read-only copy of the surface flags
     // RK4 scratch.
     State stageState_;
@@ -410,7 +417,7 @@ private:
 // not null, leaves out the particles it marks.
 template<int D>
 typename FlowSolver<D>::Energies fluidEnergies(const typename FlowSolver<D>::State& s, const std::vector<double>& m,
-                                               const Eigen::Matrix<double, D, 1>& g, double rho0, double c0,
+                                               const Eigen::Matrix<double, D, 1>& g, const TransportProperties& transport,
                                                const std::uint8_t* skip = nullptr);
 
 extern template class FlowSolver<2>;

@@ -43,7 +43,7 @@ public:
     double pressure(std::size_t i) const override
     {
         const auto& tp = solver_.settings().transport;
-        return tp.c0 * tp.c0 * (solver_.state().rho[i] - tp.rho0);
+        return tp.pressure(solver_.state().rho[i]);
     }
     double density(std::size_t i) const override { return solver_.state().rho[i]; }
     double mass(std::size_t i) const override { return solver_.mass()[i]; }

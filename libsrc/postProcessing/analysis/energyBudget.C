@@ -631,14 +631,36 @@ void printEnergyBudget(std::ostream& os, const EnergyBudget& b)
     line("max|Wext|", b.wextMaxAbs, "over time");
     os << "\n" << std::left << std::setw(40) << "Dissipated (-W at the end)" << std::right << std::setw(10) << "share"
        << "\n";
+    auto channelLine = [&](const std::string& label, double dissipated, double share) {
+        os << "    " << std::left << std::setw(22) << label << std::right << std::setw(14) << dissipated << std::setw(10)
+           << percent(share) << "\n";
+    };
+    // The seed model's channels, then (under their own heading) the devices beyond it, which the WN sum
+    // and the total include.
+    double deviceSum = 0, deviceShare = 0;
+    bool devices = false;
     for (const auto& ch : b.channels)
     {
-        const bool sum = ch.name == "WN";
-        os << "    " << std::left << std::setw(22) << (sum ? ch.name + " (sum)" : ch.name) << std::right
-           << std::setw(14) << ch.dissipated << std::setw(10) << percent(ch.share) << "\n";
+        if (isDeviceChannel(ch.name))
+        {
+            devices = true;
+            continue;
+        }
+        channelLine(ch.name == "WN" ? ch.name + " (sum)" : ch.name, ch.dissipated, ch.share);
     }
-    os << "    " << std::left << std::setw(22) << "total" << std::right << std::setw(14) << b.dissipatedTotal
-       << std::setw(10) << percent(b.dissipatedTotal != 0 ? 1.0 : notANumber) << "\n";
+    channelLine("total", b.dissipatedTotal, b.dissipatedTotal != 0 ? 1.0 : notANumber);
+    if (devices)
+    {
+        os << "\nDevices beyond the model (in WN and the total; their work is not the flow's)\n";
+        for (const auto& ch : b.channels)
+        {
+            if (!isDeviceChannel(ch.name)) continue;
+            channelLine(ch.name, ch.dissipated, ch.share);
+            deviceSum += ch.dissipated;
+            deviceShare += std::isnan(ch.share) ? 0 : ch.share;
+        }
+        channelLine("devices (sum)", deviceSum, b.dissipatedTotal != 0 ? deviceShare : notANumber);
+    }
     os << "\nEnergy change\n";
     line("EM(end) - EM0", b.dEM);
     line("EC(end) - EC0", b.dEC);
@@ -708,7 +730,7 @@ void writeBudgetCsv(const fs::path& file, const EnergyBudget& b)
     os << "Wext_maxAbs," << formatNumber(b.wextMaxAbs) << ",,max over time of |Wext|\n";
     for (const auto& ch : b.channels)
         os << "dissipated_" << ch.name << "," << formatNumber(ch.dissipated) << "," << csvNumber(ch.share) << ","
-           << (ch.name == "WN" ? "sum of the WN parts" : "") << "\n";
+           << (ch.name == "WN" ? "sum of the WN parts" : isDeviceChannel(ch.name) ? "a device beyond the model" : "") << "\n";
     os << "dissipated_total," << formatNumber(b.dissipatedTotal) << ","
        << csvNumber(b.dissipatedTotal != 0 ? 1.0 : notANumber) << ",-(" << dissipationSum(names) << ")\n";
     os << "dEM," << formatNumber(b.dEM) << ",,EM(end) - EM0\n";

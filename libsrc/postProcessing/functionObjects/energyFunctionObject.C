@@ -1,5 +1,8 @@
 #include "energyFunctionObject.H"
 
+#include <algorithm>
+#include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace sph
@@ -39,10 +42,36 @@ void EnergyFunctionObject::write(const FlowView& view)
     os.precision(file_.precision());
     os << view.time() << "\t" << E.EK << "\t" << E.EP << "\t" << E.EC << "\t" << E.EK + E.EP;
     for (double w : works) os << "\t" << w;
-    os << "\t" << WN << "\t" << residual(E, E0_, works);
+    const double r = residual(E, E0_, works);
+    os << "\t" << WN << "\t" << r;
+    warnOfAnOpenBudget(E, works, r);
     for (double p : powers) os << "\t" << p;
     os << "\t" << PN;
     file_.writeRow(os.str());
+}
+
+// Once a run: the residual past 0.5 % of the energy put in (max |Wext|, or where nothing is put in the
+// largest change of EM), naming the physical channels whose work has the wrong sign (their power is
+// never positive, physics.md 3.4), else the two usual causes.
+void EnergyFunctionObject::warnOfAnOpenBudget(const EnergyState& E, const ChannelArray& works, double r)
+{
+    reference_ = std::max({reference_, std::abs(works[int(Channel::external)]),
+                           std::abs(E.EK + E.EP - E0_.EK - E0_.EP)});
+    if (warned_ || !(reference_ > 0) || !(std::abs(r) > openBudgetShare * reference_)) return;
+    warned_ = true;
+    std::ostringstream os;
+    os.precision(3);
+    os << "--> sloshSPH Warning: energy: the budget's residual " << r << " is " << 100 * std::abs(r) / reference_
+       << " % of the energy put in (" << reference_ << "), past " << 100 * openBudgetShare << " %: ";
+    std::string wrongSign;
+    for (int c : {int(Channel::viscous), int(Channel::turbulent)})
+        if (works[c] > 0) wrongSign += " " + channelNames()[c];
+    if (!wrongSign.empty())
+        os << "a dissipation channel gave energy to the flow (" << wrongSign.substr(1) << " > 0): its booking is suspect";
+    else
+        os << "no physical channel has the wrong sign; the time step (the residual of RK4 falls like dt^4: try half"
+              " maxCFL) or a term whose power is booked nowhere (a residual that does not fall with the step)";
+    std::cerr << os.str() << std::endl;
 }
 
 } // namespace sph

@@ -24,6 +24,8 @@ public:
     const EnergyState& reference() const { return E0_; }
 
     static double residual(const EnergyState& E, const EnergyState& E0, const ChannelArray& works);
+    // sphFlow warns, once, when the residual passes this share of the energy put in.
+    static constexpr double openBudgetShare = 0.005;
 
     const std::filesystem::path& file() const { return file_.path(); }
     std::string summary() const override { return "energy budget rows in " + file_.path().string(); }
@@ -33,8 +35,12 @@ protected:
     void write(const FlowView& view) override;
 
 private:
+    void warnOfAnOpenBudget(const EnergyState& E, const ChannelArray& works, double residual);
+
     FunctionObjectFile file_;
     EnergyState E0_;
+    double reference_ = 0;  // the energy put in so far: max |Wext|, max |EM - EM0|
+    bool warned_ = false;
 };
 
 } // namespace sph
