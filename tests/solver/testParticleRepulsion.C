@@ -297,3 +297,44 @@ TEST(ParticleRepulsion, BadKeywordsAreErrorsNamingThem)
 }
 
 } // namespace
+
+// The springs kept off the shifting (`conservative yes`, the default): a pair at rest at 0.3 dx, inside
+// a 0.5 dx range, with the full shifting on (no free-surface treatment, so the lone pair's shifting
+// pushes each particle straight away from the other, along its contact force). The spring's energy
+// Phi(0.3 dx) must all come back as the pair's kinetic energy: W_repulsion = Phi0 once they are apart.
+// With `conservative no` the shifting carries them apart too, and the part of Phi it lets go is no
+// force's work: W_repulsion falls short of Phi0 (the flagship's 14 % loss, doc/robustness.md).
+TEST(ParticleRepulsion, KeptOffTheShiftingItsWorkIsTheEnergyItsSpringsHeld)
+{
+    const double m = rho0 * dx * dx, d = 0.3 * dx;
+    auto run = [&](const std::string& conservative) {
+        const vector e(1, 0, 0);
+        const std::string overrides = "particleShifting { Uref 1; } freeSurface { type none; } pressureGradient { type plain; }"
+                                      " particleRepulsion { type spring; law quadratic; range 0.5; frequency 1; conservative " +
+                                      conservative + "; }";
+        const Tank tank = boxTank(2, dx, vector::Zero(), vector(0.2, 0.2, 0), BoundaryType::wall);
+        ParticleSet fluid("fluid");
+        const vector x0(0.1, 0.1, 0);
+        fluid.positions() = {x0 - 0.5 * d * e, x0 + 0.5 * d * e};
+        fluid.vectorField("U") = {vector::Zero(), vector::Zero()};
+        fluid.scalarField("rho") = {rho0, rho0};
+        fluid.scalarField("m") = {m, m};
+        fluid.labelField("id") = {0, 1};
+        FlowSolver<2> s(makeSettings(tank, presetText("deltaALESPH", overrides), rho0, 1e-6, c0, vector::Zero()), fluid);
+        double t = 0;
+        while (t < 0.002 - 1e-12) t += s.step(t, 0.002 - t);
+        const double r = (s.state().x[1] - s.state().x[0]).norm();
+        EXPECT_GT(r, 0.5 * dx) << conservative;  // apart: the spring holds nothing at the end
+        return s.works()[int(Channel::repulsion)];
+    };
+    const ParticleRepulsionLaw<2> law(ParticleRepulsion::read(Dictionary::parse(
+                                          "type spring; law quadratic; range 0.5; frequency 1;", "<particleRepulsion>")),
+                                      dx, 2 * dx, c0, 1, 0.5);
+    const double Phi0 = law.potential(d, m, m);
+    const double kept = run("yes"), relaxed = run("no");
+    std::cout << "Phi0 " << Phi0 << ", W_repulsion kept off the shifting " << kept << ", relaxed by it " << relaxed << "\n";
+    // 1 %: RK4's error on the contact (the colliding pair's bound, above, is 2 % of a larger energy).
+    EXPECT_NEAR(kept / Phi0, 1.0, 0.01);
+    // Measured: kept 1.002 Phi0, relaxed 0.196 Phi0 (the shifting let 80 % of the spring go).
+    EXPECT_LT(relaxed / Phi0, 0.9);
+}

@@ -28,9 +28,9 @@ struct VortexRun
 
 // n x n particles in the periodic unit square, c0 = 10 U, to t = 0.2 (E_K falls to 73 %); the rate is
 // fitted between t = 0.05 (after the start's acoustic transient) and the end.
-VortexRun vortex(const std::string& preset, const std::string& overrides, int n, double pBackground)
+VortexRun vortex(const std::string& preset, const std::string& overrides, int n, double pBackground, double endTime = 0.2)
 {
-    const double dx = L / n, c0 = 10 * U, k = 2 * M_PI / L, endTime = 0.2, fitStart = 0.05;
+    const double dx = L / n, c0 = 10 * U, k = 2 * M_PI / L, fitStart = 0.05;
     const Tank tank = boxTank(2, dx, vector::Zero(), vector(L, L, 0), BoundaryType::periodic);
     ParticleSet set = latticeFluid(tank, tank.min, tank.max, rho0, c0, vector::Zero());
     auto& x = set.positions();
@@ -151,4 +151,17 @@ TEST(BackgroundPressure, RefusedInACaseWithAFreeSurface)
     // The same box filled to its lid has no free surface: accepted.
     FlowSolver<2> full(settings, latticeFluid(tank, vector::Zero(), vector(0.2, 0.2, 0), rho0, c0, gravity));
     EXPECT_NO_THROW(full.evaluate(full.state(), 0, k, info));
+}
+
+// deltaALESPH's device for holding pairs apart (the particle repulsion, range 0.6 dx, its springs kept
+// off the shifting) does no work to speak of on a smooth flow: under 0.1 % of E_K(0) (issue 27's bound)
+// over the vortex's first 0.1 s (E_K falls to 85 %). Measured there: 0.049 % (0.049 % with the springs
+// not kept off the shifting: on this flow the range is what matters); the former device (range 0.7 dx,
+// frequency 1.2) 1.41 %, decay rate +28.9 % against +8.9 % now and +8.2 % with no device. To 0.2 s,
+// when the lattice has disordered at the stagnation points (rate error +43 %), 0.19 % (former: 4.4 %).
+TEST(SmoothFlows, TheParticleRepulsionDoesNoWorkOnTheTaylorGreenVortex)
+{
+    const VortexRun r = vortex("deltaALESPH", "particleShifting { Uref 1; }", 100, 0, 0.1);
+    EXPECT_LT(std::abs(r.repulsionShare), 1e-3);
+    EXPECT_LT(r.residual, 1e-4);  // RK4 at CFL 1, as deltaSPH's (measured 2.2e-5 with the former device)
 }

@@ -781,6 +781,44 @@ void FlowSolver<D>::freeSurfacePass(const State& s)
     for (std::size_t i = 0; i < N; ++i)
         du_[i] = shifting.limited(du_[i], detection, lambda_[i], detection && flag_[i] != SurfaceFlag::interior, normal_[i],
                                   [&](StepSwitches::Bit b, bool condition) { return switches_.hold(i, b, condition); });
+    if (sc.particleRepulsion.enabled() && sc.particleRepulsion.conservative) keepShiftingOffContacts(s);
+}
+
+// The particle repulsion's power is m u . a, while its pair potential Phi changes with the transport
+// velocity u + du: P = -dPhi/dt - sum_i m_i a_i . du_i. Where the shifting moves a particle along its
+// contact force, the spring lets go energy that no force returns to the flow (measured: the flagship's
+// 14 % WN_repulsion). So the shifting velocity of a particle in contact loses its component along the
+// contact acceleration a_i: du -= (du . a) a / (|a|^2 + eps^2), eps = 1e-3 k R (a smooth fade as the
+// contact ends, so no switch), which leaves P = -dPhi/dt: a conservative device whose work is the
+// energy its springs hold.
+template<int D>
+void FlowSolver<D>::keepShiftingOffContacts(const State& s)
+{
+    const auto& rep = settings_.schemes.particleRepulsion;
+    const ParticleRepulsionLaw<D> law(rep, settings_.tank.dx, h_, settings_.transport.c0, settings_.timeStep.maxCFL,
+                                      settings_.timeStep.maxPairApproachNumber);
+    const double range2 = law.range * law.range, eps = 1e-3 * law.stiffness * law.range;
+    const bool fsOn = settings_.schemes.freeSurface.enabled();
+    const std::size_t firstGhost = nImagesEnd_;
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        Vec a = Vec::Zero();
+        const bool nearI = fsOn && flag_[i] != SurfaceFlag::interior;
+        for (std::size_t q = nbrStart_[i]; q < nbrEnd_[i]; ++q)
+        {
+            const std::size_t j = static_cast<std::size_t>(nbrIndex_[q]);
+            if (j >= firstGhost) continue;
+            const Vec xij = s.x[i] - xs_[j];
+            const double r2 = xij.squaredNorm();
+            if (!(r2 < range2 && r2 > 0)) continue;
+            const std::size_t pj = static_cast<std::size_t>(parent_[j]);
+            if (law.nearSurfaceOnly && !(nearI || (fsOn && flag_[pj] != SurfaceFlag::interior))) continue;
+            a += law.acceleration(xij, r2, m_[i], m_[pj]);
+        }
+        const double a2 = a.squaredNorm();
+        if (a2 > 0) du_[i] -= (du_[i].dot(a) / (a2 + eps * eps)) * a;
+    }
 }
 
 // The sources' share of the gradient pass: the fluid's own, then each provider's (copied from the

@@ -397,6 +397,7 @@ private:
     void forEachNeighbour(std::size_t i, F&& f) const;
     void renormalisationPass(const State& s);
     void freeSurfacePass(const State& s);
+    void keepShiftingOffContacts(const State& s);
     void updateSourceAuxiliaries(const State& s, double t);
     void forcePass(const State& s, double t, Derivative& out, StageInfo& info);
     void repelPair(const ParticleRepulsionLaw<D>& law, const PairTarget<D>& t, const PairGeometry<D>& g, bool shift,

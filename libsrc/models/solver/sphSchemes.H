@@ -17,7 +17,7 @@
 //   particleShifting { type none; }                 // none | deltaPlus (Uref, R, n, maxShift)
 //   freeSurface { type none; }                      // none | marrone
 //   walls { type freeSlip; }                        // freeSlip | noSlip (mirror ghosts); repulsion on | off; repulsionLaw quadratic | linear
-//   particleRepulsion { type none; }                // none | spring (law, range, frequency, pairs); optional
+//   particleRepulsion { type none; }                // none | spring (law, range, frequency, pairs, conservative); optional
 #pragma once
 
 #include "continuityTerm.H"

@@ -2,7 +2,7 @@
 // doc/robustness.md "The particle repulsion").
 //
 //   particleRepulsion { type none; }        // the default of every preset but deltaALESPH: no term, no cost
-//   particleRepulsion { type spring; law quadratic; range 0.7; frequency 1.2; pairs all; }   // deltaALESPH's (the defaults)
+//   particleRepulsion { type spring; law quadratic; range 0.6; frequency 2; pairs all; conservative yes; }   // deltaALESPH's (the defaults)
 //
 // Why: deltaALESPH pairs particles at the free surface and in its band, where the tensile control is off
 // and the shifting tangential. Every push between two particles that comes from grad W (the pressure
@@ -27,6 +27,15 @@
 //
 // pairs: `all`, or `nearSurface` (a pair where either particle is a free-surface or band particle, where
 // deltaALESPH's clumping is). Ghost pairs never: the wall repulsion holds particles off the mirror walls.
+//
+// conservative (default yes): the particles move with u + du, so the potential changes as
+// dPhi/dt = -sum m a . (u + du) and the booked power is P = -dPhi/dt - sum m a . du: where the shifting
+// moves a particle along its contact force, the springs let go energy no force returns to the flow (the
+// flagship's 14 % WN_repulsion). With `conservative yes` the solver keeps each particle's shifting
+// velocity off its contact acceleration (FlowSolver::keepShiftingOffContacts), so P = -dPhi/dt and the
+// channel holds only what the springs store: 0.84 % of the flagship's loss (doc/robustness.md,
+// "Holding pairs apart without a foreign loss"). The defaults, range 0.6 dx and frequency 2, were chosen
+// there: at 0.6 dx a smoothly squeezed lattice is out of range, and frequency 2 holds the pairs at it.
 #pragma once
 
 #include "dictionary.H"
@@ -46,17 +55,18 @@ struct ParticleRepulsion
     enum class Pairs { all, nearSurface };
     enum class Law { linear, quadratic };
     bool on = false;
-    // The defaults, measured on the long stiff matrix and the dam break (doc/robustness.md, "The
-    // quadratic law"): the quadratic law at range 0.7 dx and frequency 1.2 meets every bound of the
-    // matrix (frequency 1 left the free fall with 6 % paired; 1.4 took the 20 g heave's residual to
-    // 1.1e-3) at 4 to 6 % more steps on the dam break, where the linear law at 0.6 dx and frequency 1
-    // (the best linear one: 0.5 left pairs at 0.48 dx, 0.7 doubled residuals, frequency 0.5 left pairs
-    // at 0.28 dx) cost 50 to 68 %. All pairs: the surface and band only left interior pairs after the
-    // impacts, at no saving in steps.
+    // The defaults (doc/robustness.md, "Holding pairs apart without a foreign loss", 2026-12-22): the
+    // quadratic law at range 0.6 dx and frequency 2, conservative: on the flagship 0.48 % paired at most,
+    // nearest 0.466 dx, 0.84 % of the loss; range 0.6 at frequency 1.2 left 1.3 % paired, 0.5 left 29 %.
+    // Before: range 0.7 dx, frequency 1.2 (doc/robustness.md, "The quadratic law"). All pairs: the
+    // surface and band only left interior pairs after the impacts, at no saving in steps.
     Law law = Law::quadratic;
-    double rangeByDx = 0.7;   // R / dx
-    double frequency = 1.2;   // omega h / c0
+    double rangeByDx = 0.6;   // R / dx
+    double frequency = 2;     // omega h / c0
     Pairs pairs = Pairs::all;
+    // The shifting velocity kept off each particle's contact force, so that the repulsion's work is the
+    // energy its springs hold (flowSolver.C, keepShiftingOffContacts).
+    bool conservative = true;
 
     bool enabled() const { return on; }
 
@@ -67,7 +77,7 @@ struct ParticleRepulsion
         t.on = d.getWordFrom("type", {"none", "spring"}) == "spring";
         if (!t.on)
         {
-            warnSwitchedOffKeywords(d, {"law", "range", "frequency", "pairs"});
+            warnSwitchedOffKeywords(d, {"law", "range", "frequency", "pairs", "conservative"});
             return t;
         }
         t.law = d.getWordFromOr("law", {"linear", "quadratic"}, "quadratic") == "linear" ? Law::linear : Law::quadratic;
@@ -78,6 +88,7 @@ struct ParticleRepulsion
         if (!(t.frequency > 0))
             throw IOError(d.file(), d.entry("frequency").line, "frequency", "expected a positive omega h / c0");
         t.pairs = d.getWordFromOr("pairs", {"all", "nearSurface"}, "all") == "all" ? Pairs::all : Pairs::nearSurface;
+        t.conservative = d.getBoolOr("conservative", true);
         return t;
     }
 
@@ -85,7 +96,7 @@ struct ParticleRepulsion
     {
         if (!on) return "none";
         return std::string("spring, ") + (law == Law::linear ? "linear" : "quadratic") + ", range " + std::to_string(rangeByDx) + " dx, omega = " + std::to_string(frequency) + " c0/h, pairs "
-               + (pairs == Pairs::all ? "all" : "nearSurface");
+               + (pairs == Pairs::all ? "all" : "nearSurface") + (conservative ? ", kept off the shifting" : "");
     }
 };
 
