@@ -205,3 +205,23 @@ TEST(RuntimeTerm, AMisspelledBuiltInTermIsStillAnUnknownKeyword)
 }
 
 } // namespace
+
+// A sub-dictionary that is no built-in and whose type is not a registered term (a term whose file was
+// never linked, issue 22) names its type, the registered terms and the built-in sub-dictionaries.
+TEST(RuntimeTerm, AnUnregisteredTypeNamesTheRegisteredTerms)
+{
+    const Tank tank = boxTank(2, 0.01, vector::Zero(), vector(0.1, 0.1, 0), BoundaryType::wall);
+    try
+    {
+        makeSettings(tank, presetText("deltaSPH", "drag { type linearDrag; k 1; }"), 1000, 1e-6, 10, vector::Zero());
+        FAIL() << "accepted";
+    }
+    catch (const IOError& err)
+    {
+        const std::string text = err.what();
+        EXPECT_EQ(err.keyword(), "type");
+        EXPECT_NE(text.find("type 'linearDrag' is not a registered term"), std::string::npos) << text;
+        EXPECT_NE(text.find("toyDrag"), std::string::npos) << text;  // this program's registered term
+        EXPECT_NE(text.find("densityDiffusion"), std::string::npos) << text;
+    }
+}

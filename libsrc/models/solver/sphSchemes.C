@@ -61,9 +61,30 @@ SphSchemes SphSchemes::read(const Dictionary& d, double dx, int dimension, doubl
         // Read the type without marking anything known: a sub-dictionary that is not a registered term
         // stays an unknown keyword, reported with the nearest built-in one ("viscocity": "viscosity"?).
         std::string type;
+        int typeLine = e.line;
         for (const Dictionary::Entry& te : e.dict->entries())
-            if (te.keyword == "type" && te.value.size() == 1) type = te.value[0].text;
-        if (!pairTermTypes().count(type)) continue;
+            if (te.keyword == "type" && te.value.size() == 1)
+            {
+                type = te.value[0].text;
+                typeLine = te.line;
+            }
+        if (!pairTermTypes().count(type))
+        {
+            // Not a term: a misspelt built-in (near one of theirs) is left to the unknown-keyword check,
+            // which names the nearest; anything else with a type names the registered terms.
+            if (type.empty() || !nearestWord(e.keyword, builtIn).empty()) continue;
+            std::string registered;
+            for (const auto& [name, unused] : pairTermTypes()) registered += (registered.empty() ? "" : ", ") + name;
+            throw IOError(e.file, typeLine, "type",
+                          "'" + e.keyword + "' is not a built-in sub-dictionary, and its type '" + type +
+                              "' is not a registered term (registered: " + (registered.empty() ? "none" : registered) +
+                              "; built-in: " + [&] {
+                                  std::string b;
+                                  for (const auto& k : builtIn) b += (b.empty() ? "" : ", ") + k;
+                                  return b;
+                              }() + "). A term of your own is registered with registerPairTerm in the file "
+                                    "that is linked into the application (doc/architecture.md)");
+        }
         const std::string key = e.keyword;
         const Dictionary& sub = d.subDict(key);
         sub.getWord("type");
