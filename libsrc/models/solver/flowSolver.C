@@ -877,6 +877,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
     const double K = ViscosityTerm::K(D);
     const bool shift = sc.particleShifting.enabled();
     const bool fsOn = sc.freeSurface.enabled();
+    const bool tic = sc.pressureGradient.tensileControl();
     const Vec f = bodyForce(t);
     const Vec g = toDim<Vec>(settings_.gravity);
     const std::size_t firstGhost = nImagesEnd_;
@@ -942,7 +943,7 @@ void FlowSolver<D>::forcePass(const State& s, double t, Derivative& out, StageIn
             ChunkSums& cs = isHalo(i) ? haloSums : chunkSums;
             const double rhoi = s.rho[i];
             const bool nearSurface = fsOn && flag_[i] != SurfaceFlag::interior;
-            const bool tensile = switches_.hold(i, StepSwitches::tensile, sc.pressureGradient.acts(p_[i], nearSurface));
+            const bool tensile = tic && switches_.hold(i, StepSwitches::tensile, sc.pressureGradient.acts(p_[i], nearSurface));
             const PairTarget<D> target{i, s.u[i], du_[i], gradRho_[i], rhoi, p_[i], nuT_[i], nuD_[i], 1.0 / rhoi,
                                        rho0 / rhoi * K, nearSurface, tensile};
             std::array<TermSums<D>, nTerms> sums;

@@ -11,7 +11,9 @@
 // doc/validation.md "The budget with the preset's own ceiling"). Held through the step, each stage
 // evaluates one smooth right-hand side, and the state and the booked work both see it.
 //
-// A particle's switches are bits of one byte, written only by the thread that owns the particle.
+// A particle's switches are bits of one 16-bit word, written only by the thread that owns the particle
+// (not a byte: a write through a char type may alias anything, and made the compiler reload the force
+// pass's arrays after it; measured +8 % on deltaSPH's force pass).
 #pragma once
 
 #include <cstddef>
@@ -24,7 +26,7 @@ namespace sph
 class StepSwitches
 {
 public:
-    enum Bit : std::uint8_t
+    enum Bit : std::uint16_t
     {
         shiftZero = 1,         // the shifting velocity is zero (lambda below lambdaZero)
         shiftTangential = 2,   // the shifting velocity is projected on the surface's tangent
@@ -50,13 +52,13 @@ public:
     bool hold(std::size_t i, Bit b, bool condition)
     {
         if (!deciding_) return (bits_[i] & b) != 0;
-        if (condition) bits_[i] = static_cast<std::uint8_t>(bits_[i] | b);
+        if (condition) bits_[i] = static_cast<std::uint16_t>(bits_[i] | b);
         return condition;
     }
     bool held(std::size_t i, Bit b) const { return (bits_[i] & b) != 0; }
 
 private:
-    std::vector<std::uint8_t> bits_;
+    std::vector<std::uint16_t> bits_;
     std::size_t decidedFor_ = 0;
     bool deciding_ = true;
 };
