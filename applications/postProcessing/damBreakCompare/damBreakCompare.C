@@ -1,5 +1,5 @@
 // damBreakCompare: a dam break's wall pressures and surge front against the experiments of
-// ../shared/data (data/README.md), in units of the column height H:
+// tutorials/damBreak/data (its README.md), in units of the column height H:
 //
 //   pressure  p/(rho0 g H) of a `probes` function object (postProcessing/<probes>/<startTime>/p, merged
 //             over restarts) against Lobovsky et al.'s (2014) medians, lobovsky_2014_sensor<N>_y<Y>mm.csv,
@@ -460,7 +460,7 @@ int damBreakCompare(int argc, char** argv)
                          false);
     app.options().add_options()
         ("probes", po::value<std::string>()->default_value("wallProbes"), "name of the probes function object")
-        ("data", po::value<std::string>(), "folder of the experimental CSV files (default $SLOSHSPH_DIR/../shared/data)")
+        ("data", po::value<std::string>(), "folder of the experimental CSV files (default: the case's data/, else $SLOSHSPH_DIR/tutorials/damBreak/data)")
         ("columnHeight", po::value<double>()->default_value(0.3, "0.3"), "H, the water column's height [m]")
         ("columnWidth", po::value<double>()->default_value(0.6, "0.6"), "L, its width, against the tank's xMin wall [m]")
         ("window", po::value<std::string>()->default_value("2:7"), "the L1's window in t sqrt(g/H), FROM:TO")
@@ -473,8 +473,9 @@ int damBreakCompare(int argc, char** argv)
     const fs::path caseDir = app.casePath();
     fs::path dataDir;
     if (app.has("data")) dataDir = app.get<std::string>("data");
-    else if (const char* tree = std::getenv("SLOSHSPH_DIR")) dataDir = fs::path(tree) / ".." / "shared" / "data";
-    else throw std::runtime_error("no -data folder given and SLOSHSPH_DIR is not set: give -data <folder of the CSV files>");
+    else if (fs::is_directory(caseDir / "data")) dataDir = caseDir / "data";
+    else if (const char* tree = std::getenv("SLOSHSPH_DIR")) dataDir = fs::path(tree) / "tutorials" / "damBreak" / "data";
+    else throw std::runtime_error("no -data folder given, no data/ in the case and SLOSHSPH_DIR is not set: give -data <folder of the CSV files>");
     if (!fs::is_directory(dataDir)) throw std::runtime_error("the data folder " + dataDir.string() + " does not exist (-data)");
     dataDir = fs::canonical(dataDir);
 
