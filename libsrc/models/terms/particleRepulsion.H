@@ -33,7 +33,7 @@
 // moves a particle along its contact force, the springs let go energy no force returns to the flow (the
 // flagship's 14 % WN_repulsion). With `conservative yes` the solver keeps each particle's shifting
 // velocity off its contact acceleration (FlowSolver::keepShiftingOffContacts), so P = -dPhi/dt and the
-// channel holds only what the springs store: 0.84 % of the flagship's loss (doc/robustness.md,
+// channel holds only what the springs store: 0.8 to 1.3 % of the flagship's loss (doc/robustness.md,
 // "Holding pairs apart without a foreign loss"). The defaults, range 0.6 dx and frequency 2, were chosen
 // there: at 0.6 dx a smoothly squeezed lattice is out of range, and frequency 2 holds the pairs at it.
 #pragma once
