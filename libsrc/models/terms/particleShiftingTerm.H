@@ -65,7 +65,7 @@ struct ParticleShiftingTerm
     // where lambda <= lambdaInterior or near the surface (a surface or band particle); then
     // |du| <= maxShift Uref. Each of the three decisions goes through `hold(bit, condition)`, which
     // returns the condition or, in a step's later RK4 stages, what the first stage decided
-    // (solver/stepSwitches.H): the treatment is then one smooth function over the step.
+    // (terms/stepSwitches.H): the treatment is then one smooth function over the step.
     template<class Vec, class Hold>
     Vec limited(Vec du, bool detection, double lambda, bool nearSurface, const Vec& n, Hold&& hold) const
     {

@@ -12,8 +12,8 @@
 // evaluates one smooth right-hand side, and the state and the booked work both see it.
 //
 // A particle's switches are bits of one 16-bit word, written only by the thread that owns the particle
-// (not a byte: a write through a char type may alias anything, and made the compiler reload the force
-// pass's arrays after it; measured +8 % on deltaSPH's force pass).
+// (not a byte: a write through a char type may alias anything, so the compiler would have to reload the
+// force pass's arrays after it).
 #pragma once
 
 #include <cstddef>
@@ -55,7 +55,6 @@ public:
         if (condition) bits_[i] = static_cast<std::uint16_t>(bits_[i] | b);
         return condition;
     }
-    bool held(std::size_t i, Bit b) const { return (bits_[i] & b) != 0; }
 
 private:
     std::vector<std::uint16_t> bits_;
