@@ -813,8 +813,7 @@ void FlowSolver<D>::keepShiftingOffContacts(const State& s)
             const double r2 = xij.squaredNorm();
             if (!(r2 < range2 && r2 > 0)) continue;
             const std::size_t pj = static_cast<std::size_t>(parent_[j]);
-            if (law.nearSurfaceOnly && !(nearI || (fsOn && flag_[pj] != SurfaceFlag::interior))) continue;
-            a += law.acceleration(xij, r2, m_[i], m_[pj]);
+            if (repulsionActs(law, nearI, pj, fsOn)) a += law.acceleration(xij, r2, m_[i], m_[pj]);
         }
         const double a2 = a.squaredNorm();
         if (a2 > 0) du_[i] -= (du_[i].dot(a) / (a2 + eps * eps)) * a;
@@ -844,6 +843,15 @@ void FlowSolver<D>::updateSourceAuxiliaries(const State& s, double t)
     for (const auto& provider : providers_) provider->copyAuxiliaries(stage, fluid, arrays);
 }
 
+// Whether the particle repulsion acts between a target (nearI: a surface or band particle) and the fluid
+// particle pj (an image's own): always with `pairs all`, with `pairs nearSurface` where either is near
+// the surface. The force pass and the contact pass ask the same question here.
+template<int D>
+bool FlowSolver<D>::repulsionActs(const ParticleRepulsionLaw<D>& law, bool nearI, std::size_t pj, bool fsOn) const
+{
+    return !law.nearSurfaceOnly || nearI || (fsOn && flag_[pj] != SurfaceFlag::interior);
+}
+
 // ---------------------------------------------------------------------------------------------------
 // One pair of the particle repulsion (terms/particleRepulsion.H) for target i: its acceleration where
 // the pair is in the range (and, with `pairs nearSurface`, either particle is a surface or band one), its
@@ -854,7 +862,7 @@ void FlowSolver<D>::repelPair(const ParticleRepulsionLaw<D>& law, const PairTarg
                               double& maxApproach) const
 {
     const std::size_t pj = static_cast<std::size_t>(parent_[g.j]);  // an image's own fluid particle
-    if (law.nearSurfaceOnly && !(t.nearSurface || (fsOn && flag_[pj] != SurfaceFlag::interior))) return;
+    if (!repulsionActs(law, t.nearSurface, pj, fsOn)) return;
     const double r = std::sqrt(g.r2);
     const Vec vij = shift ? Vec(t.u + t.shift - us_[g.j] - dus_[g.j]) : Vec(t.u - us_[g.j]);
     maxApproach = std::max(maxApproach, law.approachSpeed(r, -g.xij.dot(vij) / r));

@@ -400,6 +400,7 @@ private:
     void keepShiftingOffContacts(const State& s);
     void updateSourceAuxiliaries(const State& s, double t);
     void forcePass(const State& s, double t, Derivative& out, StageInfo& info);
+    bool repulsionActs(const ParticleRepulsionLaw<D>& law, bool nearI, std::size_t pj, bool fsOn) const;
     void repelPair(const ParticleRepulsionLaw<D>& law, const PairTarget<D>& t, const PairGeometry<D>& g, bool shift,
                    bool fsOn, double range2, Vec& acc, double& omega2, double& maxApproach) const;
     void checkState(const State& s, double t) const;
